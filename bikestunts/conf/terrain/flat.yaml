@@ -1,0 +1,3 @@
+# Level ground.
+kind: flat
+name: flat

@@ -1,0 +1,235 @@
+"""`BikePhysics`: a dm_control Physics with named accessors for a cycle.
+
+Sign conventions (MuJoCo axes, x forward, y left, z up):
+
+* roll α > 0 leans the cycle to the right; pitch β > 0 is nose up
+  (a wheelie), β < 0 nose down (an endo); yaw γ > 0 turns left;
+* steer / handlebar angle θ > 0 turns left;
+* wheel speeds are positive rolling forward.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+import mujoco
+import numpy as np
+from dm_control import mjcf
+
+from bikestunts.framework import scene as scene_lib
+
+P = scene_lib.BIKE_PREFIX
+
+
+class BikePhysics(mjcf.Physics):
+  """Physics of a scene holding one cycle (prefix ``bike/``)."""
+
+  @classmethod
+  def from_scene(cls, scene: scene_lib.Scene) -> 'BikePhysics':
+    """Compiles a scene (see `scene.build`)."""
+    physics = cls.from_mjcf_model(scene.model)
+    physics.scene = scene
+    return physics
+
+  # ---- structure -----------------------------------------------------------
+  def has_joint(self, name: str) -> bool:
+    """Whether the cycle has hinge `name` (e.g. 'steer', 'crank')."""
+    return self._try_id(P + name, 'joint') is not None
+
+  def _try_id(self, name: str, kind: str) -> Optional[int]:
+    try:
+      return self.model.name2id(name, kind)
+    except Exception:  # dm_control raises on missing names
+      return None
+
+  def wheel_radius(self, wheel: str) -> float:
+    """Rolling radius of 'rear_wheel' or 'front_wheel' in m."""
+    return float(self.named.model.geom_size[P + f'{wheel}_tire'][0])
+
+  # ---- frame orientation -----------------------------------------------------
+  def frame_xmat(self) -> np.ndarray:
+    """Rotation matrix (3x3) of the bicycle frame in the world."""
+    return self.named.data.xmat[P + 'frame'].reshape(3, 3)
+
+  def roll(self) -> float:
+    """Roll (lean) angle α, rad; > 0 leaning right."""
+    r = self.frame_xmat()
+    return math.atan2(r[2, 1], r[2, 2])
+
+  def pitch(self) -> float:
+    """Pitch angle β, rad; > 0 nose up."""
+    r = self.frame_xmat()
+    return math.asin(np.clip(r[2, 0], -1.0, 1.0))
+
+  def yaw(self) -> float:
+    """Heading γ, rad; > 0 turned left of +x."""
+    r = self.frame_xmat()
+    return math.atan2(r[1, 0], r[0, 0])
+
+  def heading_axes(self) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal forward and left unit vectors of the frame's heading."""
+    g = self.yaw()
+    return (np.array([math.cos(g), math.sin(g), 0.0]),
+            np.array([-math.sin(g), math.cos(g), 0.0]))
+
+  def frame_angular_velocity(self) -> np.ndarray:
+    """World angular velocity of the frame, rad/s."""
+    # cvel holds (angular, linear) about the subtree COM, in world axes.
+    return self.named.data.cvel[P + 'frame'][:3].copy()
+
+  def roll_rate(self) -> float:
+    """α̇: angular velocity about the horizontal heading axis, rad/s."""
+    forward, _ = self.heading_axes()
+    return float(self.frame_angular_velocity() @ forward)
+
+  def pitch_rate(self) -> float:
+    """β̇: nose-up angular velocity about the horizontal lateral axis."""
+    _, left = self.heading_axes()
+    return float(-self.frame_angular_velocity() @ left)
+
+  def yaw_rate(self) -> float:
+    """γ̇: angular velocity about world z, rad/s."""
+    return float(self.frame_angular_velocity()[2])
+
+  # ---- joints --------------------------------------------------------------
+  def steer_angle(self) -> float:
+    """Handlebar angle θ, rad; > 0 turns left (0 for a unicycle)."""
+    if self._try_id(P + 'steer', 'joint') is None:
+      return 0.0
+    return float(self.named.data.qpos[P + 'steer'][0])
+
+  def steer_rate(self) -> float:
+    """Handlebar angular velocity, rad/s."""
+    if self._try_id(P + 'steer', 'joint') is None:
+      return 0.0
+    return float(self.named.data.qvel[P + 'steer'][0])
+
+  def wheel_spin(self, wheel: str) -> float:
+    """Spin of a wheel relative to its parent body, rad/s (> 0 forward)."""
+    return float(self.named.data.qvel[P + wheel][0])
+
+  def rear_wheel_speed(self) -> float:
+    """v_r: rear wheel spin times its radius, m/s."""
+    return self.wheel_spin('rear_wheel') * self.wheel_radius('rear_wheel')
+
+  def front_wheel_speed(self) -> float:
+    """v_f: front wheel spin times its radius, m/s."""
+    return self.wheel_spin('front_wheel') * self.wheel_radius('front_wheel')
+
+  def crank_angle(self) -> float:
+    """Crank angle, rad (0: right pedal forward)."""
+    return float(self.named.data.qpos[P + 'crank'][0])
+
+  # ---- root ----------------------------------------------------------------
+  def root_joint_id(self) -> int:
+    """Id of the cycle's free joint."""
+    for j in range(self.model.njnt):
+      if (self.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
+          and self.model.id2name(j, 'joint').startswith(P)):
+        return j
+    raise ValueError('the scene has no free joint on the cycle')
+
+  def root_qpos(self) -> np.ndarray:
+    """Free joint position (xyz, quaternion wxyz), a writable view."""
+    adr = self.model.jnt_qposadr[self.root_joint_id()]
+    return self.data.qpos[adr:adr + 7]
+
+  def root_qvel(self) -> np.ndarray:
+    """Free joint velocity (world linear, local angular), a writable view."""
+    adr = self.model.jnt_dofadr[self.root_joint_id()]
+    return self.data.qvel[adr:adr + 6]
+
+  def forward_speed(self) -> float:
+    """Frame velocity along its horizontal heading, m/s."""
+    forward, _ = self.heading_axes()
+    vel = self.named.data.cvel[P + 'frame'][3:]
+    # cvel's linear part is at the subtree COM; fine for heading speed.
+    return float(vel @ forward)
+
+  def frame_position(self) -> np.ndarray:
+    """World position of the frame origin (rear contact point at rest)."""
+    return self.named.data.xpos[P + 'frame'].copy()
+
+  # ---- drivetrain and brakes ----------------------------------------------
+  def chain_engaged(self) -> bool:
+    """Whether the crank is coupled to the driven wheel."""
+    return bool(self.named.data.eq_active[P + 'chain'])
+
+  def set_chain(self, engaged: bool) -> None:
+    """Engages (fixed gear) or releases (freewheel) the chain.
+
+    On engagement the constraint's offset is reset to the current crank and
+    wheel angles, so coupling acts on velocities as eq. 2 of the paper does
+    and never snaps the crank back to an old angle.
+    """
+    eq = self.model.name2id(P + 'chain', 'equality')
+    if engaged and not self.chain_engaged():
+      j1 = self.model.eq_obj1id[eq]
+      j2 = self.model.eq_obj2id[eq]
+      q1 = self.data.qpos[self.model.jnt_qposadr[j1]]
+      q2 = self.data.qpos[self.model.jnt_qposadr[j2]]
+      ratio_inv = self.model.eq_data[eq, 1]
+      self.model.eq_data[eq, 0] = q1 - ratio_inv * q2
+    self.data.eq_active[eq] = 1 if engaged else 0
+
+  def gear_ratio(self) -> float:
+    """Driven-wheel turns per crank turn."""
+    eq = self.model.name2id(P + 'chain', 'equality')
+    return 1.0 / float(self.model.eq_data[eq, 1])
+
+  def brake_limit(self, wheel: str) -> float:
+    """Maximum brake torque of 'front' or 'rear', N m."""
+    return float(self.named.model.numeric_data[P + f'{wheel}_brake_max'][0])
+
+  def set_brake(self, wheel: str, torque: float) -> float:
+    """Applies a brake torque (clipped to the brake's limit); returns it.
+
+    A brake is Coulomb friction on the wheel hinge (MuJoCo frictionloss): it
+    opposes the wheel's spin with at most `torque` and can hold a stopped
+    wheel, which a torque actuator cannot do without chattering.
+    """
+    torque = float(np.clip(torque, 0.0, self.brake_limit(wheel)))
+    dof = self.model.jnt_dofadr[self.model.name2id(P + f'{wheel}_wheel',
+                                                   'joint')]
+    self.model.dof_frictionloss[dof] = torque
+    return torque
+
+  # ---- initial states --------------------------------------------------------
+  def set_rolling(self, speed: float, roll: float = 0.0,
+                  roll_rate: float = 0.0, steer: float = 0.0) -> None:
+    """Puts the cycle at its start pose rolling straight at `speed`.
+
+    The wheels spin at speed / radius (rolling without slip).
+    """
+    root_qpos = self.root_qpos()
+    adr = self.model.jnt_qposadr[self.root_joint_id()]
+    qpos0 = self.model.qpos0[adr:adr + 7]
+    root_qpos[:] = qpos0
+    if roll:
+      q = np.array(qpos0[3:7])
+      r = np.array([math.cos(roll / 2), math.sin(roll / 2), 0.0, 0.0])
+      out = np.empty(4)
+      mujoco.mju_mulQuat(out, q, r)
+      root_qpos[3:7] = out
+    self.data.qvel[:] = 0.0
+    pitch = self.pitch()
+    vel = self.root_qvel()
+    vel[:3] = [speed * math.cos(pitch), 0.0, speed * math.sin(pitch)]
+    vel[3] = roll_rate
+    for wheel in ('rear_wheel', 'front_wheel'):
+      if self._try_id(P + wheel, 'joint') is not None:
+        self.named.data.qvel[P + wheel] = speed / self.wheel_radius(wheel)
+    if self._try_id(P + 'steer', 'joint') is not None:
+      self.named.data.qpos[P + 'steer'] = steer
+    if self._try_id(P + 'chain', 'equality') is not None and self._try_id(
+        P + 'crank', 'joint') is not None:
+      self.named.data.qvel[P + 'crank'] = (
+          self.named.data.qvel[P + ('rear_wheel' if self._driven_is_rear()
+                                    else 'front_wheel')] / self.gear_ratio())
+    self.forward()
+
+  def _driven_is_rear(self) -> bool:
+    eq = self.model.name2id(P + 'chain', 'equality')
+    return self.model.id2name(self.model.eq_obj2id[eq], 'joint') == (
+        P + 'rear_wheel')

@@ -1,0 +1,116 @@
+"""Composes a terrain, a cycle and (later) a rider into one MJCF scene."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Mapping, Optional, Sequence, Union
+
+from dm_control import mjcf
+
+from bikestunts.framework import bicycle
+from bikestunts.framework import spec_utils
+from bikestunts.framework import terrain as terrain_lib
+
+BIKE_PREFIX = 'bike/'
+
+
+@dataclasses.dataclass
+class SimOptions:
+  """MuJoCo `<option>` settings of a scene.
+
+  Attributes:
+    timestep: Physics timestep in s.
+    integrator: MuJoCo integrator name.
+    cone: Friction cone, 'elliptic' or 'pyramidal'.
+    solver: Constraint solver.
+    iterations: Maximum solver iterations.
+    tolerance: Solver tolerance.
+    noslip_iterations: Extra no-slip iterations on friction (0 = off).
+    impratio: Ratio of frictional to normal constraint impedance.
+  """
+  timestep: float = 0.002
+  integrator: str = 'implicitfast'
+  cone: str = 'elliptic'
+  solver: str = 'Newton'
+  iterations: int = 50
+  tolerance: float = 1e-8
+  noslip_iterations: int = 0
+  impratio: float = 1.0
+
+
+@dataclasses.dataclass
+class Scene:
+  """A composed scene.
+
+  Attributes:
+    model: The scene's MJCF root.
+    bike: The cycle's parameters.
+    arena: The built terrain.
+    sim: The physics options applied to `model`.
+  """
+  model: mjcf.RootElement
+  bike: bicycle.BicycleSpec
+  arena: terrain_lib.Arena
+  sim: SimOptions
+
+
+def _as_bike_spec(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]]):
+  if isinstance(bike, bicycle.BicycleSpec):
+    return bike
+  return bicycle.BicycleSpec.from_config(bike)
+
+
+def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
+          terrain: Mapping[str, Any],
+          rider: Optional[Mapping[str, Any]] = None,
+          sim: Union[SimOptions, Mapping[str, Any], None] = None) -> Scene:
+  """Builds a scene.
+
+  Args:
+    bike: A `BicycleSpec` or a bike config mapping.
+    terrain: A terrain config mapping (with `kind`).
+    rider: A rider config, or None / {'kind': 'none'} for no rider.
+    sim: Physics options (a `SimOptions` or mapping), defaults if None.
+
+  Returns:
+    The composed `Scene`.
+
+  Raises:
+    ValueError: for invalid parameters, naming what is wrong.
+  """
+  spec = _as_bike_spec(bike)
+  if sim is None:
+    sim = SimOptions()
+  elif not isinstance(sim, SimOptions):
+    sim = spec_utils.from_mapping(SimOptions, spec_utils.to_plain(sim), 'sim')
+  rider = spec_utils.to_plain(rider)
+  if rider and rider.get('kind', 'none') != 'none':
+    raise ValueError(f"unknown rider kind {rider.get('kind')!r}; valid "
+                     "kinds: ['none']")
+  arena = terrain_lib.build(terrain)
+  root = arena.model
+  option = root.option
+  option.timestep = sim.timestep
+  option.integrator = sim.integrator
+  option.cone = sim.cone
+  option.solver = sim.solver
+  option.iterations = sim.iterations
+  option.tolerance = sim.tolerance
+  option.noslip_iterations = sim.noslip_iterations
+  option.impratio = sim.impratio
+
+  bike_model = bicycle.build(dataclasses.replace(spec, name=spec.name))
+  bike_model.model = BIKE_PREFIX.rstrip('/')
+  attachment = root.attach(bike_model)
+  attachment.pos = [0.0, 0.0, arena.start_height]
+  if arena.start_pitch:
+    import math
+    half = -arena.start_pitch / 2  # nose-up pitch is a negative y rotation
+    attachment.quat = [math.cos(half), 0.0, math.sin(half), 0.0]
+  attachment.add('freejoint', name='root')
+  return Scene(model=root, bike=spec, arena=arena, sim=sim)
+
+
+def to_xml(scene: Scene) -> tuple[str, dict]:
+  """The scene as an MJCF string and its assets (file name -> bytes)."""
+  return scene.model.to_xml_string(), scene.model.get_assets()

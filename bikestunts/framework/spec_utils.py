@@ -1,0 +1,83 @@
+"""Small helpers shared by the model builders: config parsing and MJCF roots."""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from typing import Any, Mapping
+
+from dm_control import mjcf
+
+
+def new_model(name: str) -> mjcf.RootElement:
+  """An empty MJCF model with the compiler settings every builder shares.
+
+  dm_control refuses to attach models whose `<compiler>` differ, so every
+  builder starts here.
+  """
+  model = mjcf.RootElement(model=name)
+  model.compiler.angle = 'radian'
+  model.compiler.inertiafromgeom = 'auto'
+  return model
+
+
+def to_plain(cfg: Any) -> Any:
+  """Converts an OmegaConf node (or anything else) into plain Python data."""
+  try:
+    from omegaconf import DictConfig, ListConfig, OmegaConf
+  except ImportError:  # pragma: no cover - omegaconf ships with hydra-core
+    return cfg
+  if isinstance(cfg, (DictConfig, ListConfig)):
+    return OmegaConf.to_container(cfg, resolve=True)
+  return cfg
+
+
+def _is_dataclass_type(tp) -> bool:
+  return isinstance(tp, type) and dataclasses.is_dataclass(tp)
+
+
+def _unwrap_optional(tp):
+  if typing.get_origin(tp) is typing.Union:
+    args = [a for a in typing.get_args(tp) if a is not type(None)]
+    if len(args) == 1:
+      return args[0]
+  return tp
+
+
+def from_mapping(cls, data: Mapping[str, Any], context: str):
+  """Builds dataclass `cls` from a mapping, recursing into nested dataclasses.
+
+  Args:
+    cls: A dataclass type.
+    data: Field values; missing fields take their defaults.
+    context: Prefix for error messages, e.g. "bike 'road'".
+
+  Returns:
+    An instance of `cls`.
+
+  Raises:
+    ValueError: on an unknown key (the message lists the valid ones) or a
+      missing required field.
+  """
+  if not isinstance(data, Mapping):
+    raise ValueError(f'{context}: expected a mapping for {cls.__name__}, '
+                     f'got {type(data).__name__}')
+  hints = typing.get_type_hints(cls)
+  fields = {f.name: f for f in dataclasses.fields(cls)}
+  unknown = sorted(set(data) - set(fields))
+  if unknown:
+    raise ValueError(f'{context}: unknown key(s) {unknown} for '
+                     f'{cls.__name__}; valid keys: {sorted(fields)}')
+  kwargs = {}
+  for name, value in data.items():
+    tp = _unwrap_optional(hints[name])
+    if value is not None and _is_dataclass_type(tp):
+      value = from_mapping(tp, value, f'{context}.{name}')
+    kwargs[name] = value
+  missing = [n for n, f in fields.items()
+             if n not in kwargs and f.default is dataclasses.MISSING
+             and f.default_factory is dataclasses.MISSING]
+  if missing:
+    raise ValueError(f'{context}: missing required key(s) {missing} for '
+                     f'{cls.__name__}')
+  return cls(**kwargs)
