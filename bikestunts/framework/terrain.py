@@ -11,8 +11,10 @@ ground height there.
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import Any, Callable, Dict, Mapping
 
+import numpy as np
 from dm_control import mjcf
 
 from bikestunts.framework import spec_utils
@@ -61,6 +63,17 @@ def _ground_geom(model, **kwargs):
                              **kwargs)
 
 
+def _material(model, name: str, rgb1, rgb2, builtin: str = 'checker',
+              repeat=(1, 1), **kwargs):
+  """Adds a procedural 2-D texture and a material of the same name."""
+  model.asset.add('texture', name=name, type='2d', builtin=builtin,
+                  rgb1=list(rgb1), rgb2=list(rgb2), width=256, height=256,
+                  **kwargs)
+  return model.asset.add('material', name=name, texture=name,
+                         texrepeat=list(repeat), texuniform=True,
+                         reflectance=0.05)
+
+
 def flat(name: str = 'flat', size: float = 200.0) -> Arena:
   """Level ground: an infinite plane (drawn `size` m across)."""
   model = _base(name)
@@ -68,8 +81,172 @@ def flat(name: str = 'flat', size: float = 200.0) -> Arena:
   return Arena(model)
 
 
+def slope(name: str = 'slope', angle: float = 2.5,
+          size: float = 200.0) -> Arena:
+  """A uniform incline through the start point.
+
+  Args:
+    name: Model name.
+    angle: Inclination in degrees; > 0 is DOWNHILL along +x (the ground
+      falls by tan(angle) per metre ridden), < 0 uphill. The paper's endo
+      uses 2.5 degrees downhill.
+    size: Drawn half-size of the plane, m.
+
+  Returns:
+    An `Arena` whose `start_pitch` (-angle, in radians: nose down when
+    downhill) aligns the cycle with the ground, so that both wheels touch it.
+  """
+  model = _base(name)
+  a = math.radians(angle)
+  # Rotating the plane by +a about y tilts its normal forward: downhill in +x.
+  _ground_geom(model, name='ground', type='plane', size=[size, size, 0.1],
+               quat=[math.cos(a / 2), 0.0, math.sin(a / 2), 0.0])
+  return Arena(model, start_height=0.0, start_pitch=-a)
+
+
+def bumpy_heights(seed: int = 0, resolution: float = 0.2,
+                  max_height: float = 0.05, length: float = 60.0,
+                  width: float = 20.0, behind: float = 10.0,
+                  flat_start: float = 2.0, ramp: float = 1.0) -> np.ndarray:
+  """Elevation grid of `bumpy`, m; rows run along +y, columns along +x.
+
+  Grid points are i.i.d. U(0, max_height) drawn from `seed`, multiplied by
+  a ramp that is 0 for x < flat_start and rises linearly to 1 over `ramp`
+  m, so the cycle starts on level ground (at height 0) at x = 0.
+  """
+  ncol = int(round((length + behind) / resolution)) + 1
+  nrow = int(round(width / resolution)) + 1
+  rng = np.random.default_rng(seed)
+  heights = rng.uniform(0.0, max_height, size=(nrow, ncol))
+  x = np.linspace(-behind, length, ncol)
+  taper = np.clip((x - flat_start) / max(ramp, 1e-9), 0.0, 1.0)
+  return heights * taper[None, :]
+
+
+def bumpy(name: str = 'bumpy', seed: int = 0, resolution: float = 0.2,
+          max_height: float = 0.05, length: float = 60.0, width: float = 20.0,
+          behind: float = 10.0, flat_start: float = 2.0,
+          ramp: float = 1.0) -> Arena:
+  """Random bumps: a height field with U(0, max_height) elevations.
+
+  Args:
+    name: Model name.
+    seed: Random seed of the elevations (same seed, same terrain).
+    resolution: Grid spacing, m.
+    max_height: Upper bound of the uniform elevation, m.
+    length: Extent of the field ahead of the start (+x), m.
+    width: Extent across (y), centred on the start line, m.
+    behind: Extent behind the start (-x), m.
+    flat_start: Bumps begin this far ahead of the start, m.
+    ramp: Distance over which bumps grow to full height, m.
+
+  Returns:
+    An `Arena` starting at height 0. Outside the field the ground is a plane
+    1 cm below it.
+  """
+  model = _base(name)
+  heights = bumpy_heights(seed, resolution, max_height, length, width,
+                          behind, flat_start, ramp)
+  lo, hi = float(heights.min()), float(heights.max())
+  span = max(hi - lo, 1e-6)
+  nrow, ncol = heights.shape
+  # MuJoCo rescales elevations to [0, 1] times size[2] and reads the first
+  # row as y = +size[1]; undo both so that world heights equal `heights`.
+  model.asset.add('hfield', name='bumps', nrow=nrow, ncol=ncol,
+                  size=[(length + behind) / 2, width / 2, span, 0.1],
+                  elevation=np.flipud((heights - lo) / span).ravel().tolist())
+  _material(model, 'dirt', [0.45, 0.38, 0.28], [0.5, 0.43, 0.32],
+            repeat=(2, 2), mark='random', markrgb=[0.35, 0.3, 0.22],
+            random=0.05)
+  _ground_geom(model, name='ground', type='plane', pos=[0, 0, -0.01],
+               size=[200.0, 200.0, 0.1])
+  _ground_geom(model, name='bumps', type='hfield', hfield='bumps',
+               material='dirt', pos=[(length - behind) / 2, 0.0, lo])
+  return Arena(model, start_height=float(lo))
+
+
+def stairs(name: str = 'stairs', count: int = 5, height: float = 0.15,
+           depth: float = 0.8, run_up: float = 5.0,
+           width: float = 6.0) -> Arena:
+  """A staircase going DOWN along +x (figure 4 of the paper).
+
+  The cycle starts on a flat run-up at height 0; at x = run_up the first of
+  `count` drops of `height` m; the treads between drops are `depth` m long;
+  after the last drop a level plane continues at -count * height.
+  """
+  model = _base(name)
+  _material(model, 'stone', [0.55, 0.55, 0.52], [0.6, 0.6, 0.57],
+            repeat=(2, 2), mark='edge', markrgb=[0.4, 0.4, 0.38])
+  bottom = -count * height
+  _ground_geom(model, name='ground', type='plane', pos=[0, 0, bottom],
+               size=[200.0, 200.0, 0.1])
+  back = 20.0
+  _ground_geom(model, name='run_up', type='box',
+               pos=[(run_up - back) / 2, 0, bottom / 2],
+               size=[(run_up + back) / 2, width / 2, -bottom / 2])
+  for i in range(1, count):
+    top = -i * height
+    x0 = run_up + (i - 1) * depth
+    _ground_geom(model, name=f'step{i}', type='box', material='stone',
+                 pos=[x0 + depth / 2, 0, (top + bottom) / 2],
+                 size=[depth / 2, width / 2, (top - bottom) / 2])
+  return Arena(model)
+
+
+def curb(name: str = 'curb', distance: float = 5.0, height: float = 0.12,
+         length: float = 30.0, width: float = 20.0) -> Arena:
+  """Flat run-up, then a step UP of `height` m at x = distance."""
+  model = _base(name)
+  _material(model, 'concrete', [0.62, 0.62, 0.6], [0.66, 0.66, 0.64],
+            repeat=(1, 1), mark='edge', markrgb=[0.5, 0.5, 0.48])
+  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, 0.1])
+  _ground_geom(model, name='curb', type='box', material='concrete',
+               pos=[distance + length / 2, 0, height / 2],
+               size=[length / 2, width / 2, height / 2])
+  return Arena(model)
+
+
+def obstacle(name: str = 'obstacle', distance: float = 6.0,
+             height: float = 0.3, shape: str = 'cylinder',
+             length: float = 1.8, depth: float = 0.3) -> Arena:
+  """Flat ground with a fixed obstacle across the path (the bunny hop).
+
+  Args:
+    name: Model name.
+    distance: x of the obstacle's centre line, m.
+    height: Obstacle height, m (a lying clown is about 0.3 m).
+    shape: 'cylinder' (lying, axis along y, diameter = height) or 'box'.
+    length: Extent across the path (y), m.
+    depth: Extent along the path for a box, m.
+  """
+  model = _base(name)
+  model.asset.add('texture', name='clown', type='2d', builtin='checker',
+                  rgb1=[0.85, 0.15, 0.1], rgb2=[0.95, 0.85, 0.2],
+                  width=64, height=64)
+  model.asset.add('material', name='clown', texture='clown',
+                  texrepeat=[4, 1], reflectance=0.1)
+  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, 0.1])
+  if shape == 'cylinder':
+    _ground_geom(model, name='obstacle', type='cylinder', material='clown',
+                 pos=[distance, 0, height / 2],
+                 quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0],
+                 size=[height / 2, length / 2])
+  elif shape == 'box':
+    _ground_geom(model, name='obstacle', type='box', material='clown',
+                 pos=[distance, 0, height / 2],
+                 size=[depth / 2, length / 2, height / 2])
+  else:
+    raise ValueError(f"obstacle shape {shape!r}; valid: ['box', 'cylinder']")
+  return Arena(model)
+
+
 BUILDERS: Dict[str, Callable[..., Arena]] = {
     'flat': flat,
+    'slope': slope,
+    'bumpy': bumpy,
+    'stairs': stairs,
+    'curb': curb,
+    'obstacle': obstacle,
 }
 
 

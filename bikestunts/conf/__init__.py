@@ -1,0 +1,1 @@
+"""Hydra config tree (a package so that Hydra can find it)."""

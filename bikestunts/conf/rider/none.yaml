@@ -1,0 +1,2 @@
+# No rider: the cycle's frame mass stands in for the rider.
+kind: none

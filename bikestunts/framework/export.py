@@ -1,0 +1,59 @@
+"""`bikestunts-export`: writes a composed scene as one standalone MJCF file.
+
+Usage::
+
+  bikestunts-export bike=road terrain=bumpy rider=none out=scene.xml
+
+The file loads with `mujoco.MjModel.from_xml_path` from any directory:
+textures are procedural and height fields carry their elevations inline, so
+there are no asset files. Relative `out` paths resolve against the current
+directory (Hydra does not change it and writes no output directories).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+import hydra
+from omegaconf import DictConfig, OmegaConf
+
+from bikestunts.framework import scene as scene_lib
+
+
+def export(scene: scene_lib.Scene, path: str) -> str:
+  """Writes `scene` to `path` as a standalone MJCF file.
+
+  Returns:
+    The absolute path written.
+
+  Raises:
+    ValueError: if the model references asset files (it could not stand
+      alone).
+  """
+  xml, assets = scene_lib.to_xml(scene)
+  if assets:
+    raise ValueError(f'the scene references asset files {sorted(assets)}; '
+                     'export needs builtin textures and inline data')
+  path = os.path.abspath(os.path.expanduser(path))
+  os.makedirs(os.path.dirname(path), exist_ok=True)
+  with open(path, 'w') as f:
+    f.write(xml)
+  return path
+
+
+@hydra.main(version_base=None, config_path='../conf', config_name='export')
+def main(cfg: DictConfig) -> None:
+  """Composes bike + terrain + rider from the config and writes `out`."""
+  if OmegaConf.is_missing(cfg, 'out'):
+    sys.exit('bikestunts-export: missing output path; pass out=<file.xml>')
+  try:
+    scene = scene_lib.build(cfg.bike, cfg.terrain, cfg.rider, cfg.sim)
+  except ValueError as e:
+    sys.exit(f'bikestunts-export: {e}')
+  path = export(scene, cfg.out)
+  print(f'wrote {path}')
+
+
+if __name__ == '__main__':
+  main()
