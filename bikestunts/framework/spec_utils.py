@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import os
 import typing
 from typing import Any, Mapping
 
+import yaml
 from dm_control import mjcf
 
 
@@ -81,3 +83,25 @@ def from_mapping(cls, data: Mapping[str, Any], context: str):
     raise ValueError(f'{context}: missing required key(s) {missing} for '
                      f'{cls.__name__}')
   return cls(**kwargs)
+
+
+CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(__file__)), 'conf')
+
+
+def config_names(group: str) -> list[str]:
+  """Names of the configs in a config group (e.g. 'bike' -> ['bmx', ...])."""
+  folder = os.path.join(CONF_DIR, group)
+  return sorted(f[:-5] for f in os.listdir(folder) if f.endswith('.yaml'))
+
+
+def load_config(group: str, name: str) -> dict:
+  """Loads `conf/<group>/<name>.yaml` as plain data, without Hydra.
+
+  Raises:
+    ValueError: if there is no such config; the message lists valid names.
+  """
+  names = config_names(group)
+  if name not in names:
+    raise ValueError(f'unknown {group} {name!r}; valid: {names}')
+  with open(os.path.join(CONF_DIR, group, f'{name}.yaml')) as f:
+    return yaml.safe_load(f)
