@@ -306,8 +306,9 @@ def build(spec: BicycleSpec) -> mjcf.RootElement:
     front_r = spec.front_wheel.radius
     front_hub = np.array([spec.wheelbase, 0.0, front_r])
     axis = spec.steer_axis
-    # Head tube: from just above the front wheel to handlebar height.
-    head_low = spec.steer_axis_point(front_r + 0.15 * front_r + 0.05)
+    # Head tube: from just above the front tire (the fork crown) to handlebar
+    # height; visual only, the fork's inertial is placed in bicycle coordinates.
+    head_low = spec.steer_axis_point(2 * front_r + 0.03)
     head_high = spec.steer_axis_point(max(seat[2] - 0.05, head_low[2] + 0.1))
     fork_body = frame.add('body', name='fork', pos=list(head_low))
     steer_kwargs = dict(name='steer', type='hinge', axis=list(axis),
@@ -341,11 +342,14 @@ def build(spec: BicycleSpec) -> mjcf.RootElement:
     _tube(frame, 'seat_stay', rear_hub, seat - [0, 0, 0.05], 0.012, color)
     _tube(frame, 'top_tube', seat - [0, 0, 0.08], head_high, 0.016, color)
   else:
-    _tube(frame, 'seat_post', rear_hub + [0, 0, 0.05], seat - [0, 0, 0.03],
-          0.018, color)
+    # Fork legs from the bearings up to a crown just above the tire.
+    crown = np.array([0.0, 0.0, 2 * rear_r + 0.03])
+    _tube(frame, 'seat_post', crown, seat - [0, 0, 0.03], 0.018, color)
+    _tube(frame, 'unicycle_crown', crown + [0, 0.05, 0], crown - [0, 0.05, 0],
+          0.012, color)
     for side in (1, -1):
       _tube(frame, f'unicycle_fork_{"l" if side > 0 else "r"}',
-            rear_hub + [0, side * 0.05, 0], rear_hub + [0, side * 0.05, 0.12],
+            rear_hub + [0, side * 0.05, 0], crown + [0, side * 0.05, 0],
             0.01, color)
 
   drive = spec.drive
