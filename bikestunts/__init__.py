@@ -1,8 +1,11 @@
 """bikestunts: learning bicycle stunts (Tan, Gu, Liu & Turk 2014) on MuJoCo."""
 
+import ctypes.util
 import os
 
-# Headless by default: dm_control picks its OpenGL back-end at import time.
-os.environ.setdefault('MUJOCO_GL', 'egl')
+# Headless rendering through EGL where the library is present; dm_control
+# picks its OpenGL back-end at import time, so this must come first.
+if 'MUJOCO_GL' not in os.environ and ctypes.util.find_library('EGL'):
+  os.environ['MUJOCO_GL'] = 'egl'
 
 __version__ = '0.1.0'

@@ -172,6 +172,9 @@ class BikePhysics(mjcf.Physics):
       ratio_inv = self.model.eq_data[eq, 1]
       self.model.eq_data[eq, 0] = q1 - ratio_inv * q2
     self.data.eq_active[eq] = 1 if engaged else 0
+    # dm_control's step() reuses the last forward pass; refresh it so that the
+    # very next step already sees the change.
+    self.forward()
 
   def gear_ratio(self) -> float:
     """Driven-wheel turns per crank turn."""
@@ -187,7 +190,9 @@ class BikePhysics(mjcf.Physics):
 
     A brake is Coulomb friction on the wheel hinge (MuJoCo frictionloss): it
     opposes the wheel's spin with at most `torque` and can hold a stopped
-    wheel, which a torque actuator cannot do without chattering.
+    wheel, which a torque actuator cannot do without chattering. The new
+    limit enters at the next constraint build, i.e. one physics step later
+    under dm_control's `step()` (2 ms at the default timestep).
     """
     torque = float(np.clip(torque, 0.0, self.brake_limit(wheel)))
     dof = self.model.jnt_dofadr[self.model.name2id(P + f'{wheel}_wheel',
