@@ -95,13 +95,13 @@ class BikePhysics(mjcf.Physics):
   # ---- joints --------------------------------------------------------------
   def steer_angle(self) -> float:
     """Handlebar angle θ, rad; > 0 turns left (0 for a unicycle)."""
-    if self._try_id(P + 'steer', 'joint') is None:
+    if not self.has_joint('steer'):
       return 0.0
     return float(self.named.data.qpos[P + 'steer'][0])
 
   def steer_rate(self) -> float:
     """Handlebar angular velocity, rad/s."""
-    if self._try_id(P + 'steer', 'joint') is None:
+    if not self.has_joint('steer'):
       return 0.0
     return float(self.named.data.qvel[P + 'steer'][0])
 
@@ -218,23 +218,20 @@ class BikePhysics(mjcf.Physics):
       mujoco.mju_mulQuat(out, q, r)
       root_qpos[3:7] = out
     self.data.qvel[:] = 0.0
-    pitch = self.pitch()
+    # Pitch from the quaternion just written (xmat is stale until forward).
+    w, x, y, z = root_qpos[3:7]
+    pitch = math.asin(np.clip(2 * (x * z - w * y), -1.0, 1.0))
     vel = self.root_qvel()
     vel[:3] = [speed * math.cos(pitch), 0.0, speed * math.sin(pitch)]
     vel[3] = roll_rate
     for wheel in ('rear_wheel', 'front_wheel'):
-      if self._try_id(P + wheel, 'joint') is not None:
+      if self.has_joint(wheel):
         self.named.data.qvel[P + wheel] = speed / self.wheel_radius(wheel)
-    if self._try_id(P + 'steer', 'joint') is not None:
+    if self.has_joint('steer'):
       self.named.data.qpos[P + 'steer'] = steer
-    if self._try_id(P + 'chain', 'equality') is not None and self._try_id(
-        P + 'crank', 'joint') is not None:
+    if self.has_joint('crank'):
+      eq = self.model.name2id(P + 'chain', 'equality')
+      driven_dof = self.model.jnt_dofadr[self.model.eq_obj2id[eq]]
       self.named.data.qvel[P + 'crank'] = (
-          self.named.data.qvel[P + ('rear_wheel' if self._driven_is_rear()
-                                    else 'front_wheel')] / self.gear_ratio())
+          self.data.qvel[driven_dof] / self.gear_ratio())
     self.forward()
-
-  def _driven_is_rear(self) -> bool:
-    eq = self.model.name2id(P + 'chain', 'equality')
-    return self.model.id2name(self.model.eq_obj2id[eq], 'joint') == (
-        P + 'rear_wheel')
