@@ -94,7 +94,7 @@ def test_rest_contacts_and_mass(name):
 
 def _turn_crank(physics, torque, duration=0.3):
   """Drives the crank with a torque; returns (Δcrank, Δdriven wheel)."""
-  wheel = 'rear_wheel' if physics._driven_is_rear() else 'front_wheel'
+  wheel = physics.driven_wheel()
   q0 = physics.named.data.qpos[[P + 'crank', P + wheel]].copy()
   physics.named.data.qfrc_applied[P + 'crank'] = torque
   t_end = physics.data.time + duration

@@ -176,6 +176,11 @@ class BikePhysics(mjcf.Physics):
     # very next step already sees the change.
     self.forward()
 
+  def driven_wheel(self) -> str:
+    """The wheel the pedals drive: 'rear_wheel' or 'front_wheel'."""
+    eq = self.model.name2id(P + 'chain', 'equality')
+    return self.model.id2name(self.model.eq_obj2id[eq], 'joint')[len(P):]
+
   def gear_ratio(self) -> float:
     """Driven-wheel turns per crank turn."""
     eq = self.model.name2id(P + 'chain', 'equality')
@@ -230,8 +235,6 @@ class BikePhysics(mjcf.Physics):
     if self.has_joint('steer'):
       self.named.data.qpos[P + 'steer'] = steer
     if self.has_joint('crank'):
-      eq = self.model.name2id(P + 'chain', 'equality')
-      driven_dof = self.model.jnt_dofadr[self.model.eq_obj2id[eq]]
       self.named.data.qvel[P + 'crank'] = (
-          self.data.qvel[driven_dof] / self.gear_ratio())
+          self.named.data.qvel[P + self.driven_wheel()] / self.gear_ratio())
     self.forward()
