@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Any, Mapping, Optional, Sequence, Union
 
+import numpy as np
 from dm_control import mjcf
 
 from bikestunts.framework import bicycle
@@ -52,6 +53,8 @@ class Scene:
   bike: bicycle.BicycleSpec
   arena: terrain_lib.Arena
   sim: SimOptions
+  rider: Optional[Any] = None       # rider.RiderSpec, if any
+  rider_pose: Optional[Any] = None  # pose.Pose: the default riding pose
 
 
 def _as_bike_spec(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]]):
@@ -63,7 +66,8 @@ def _as_bike_spec(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]]):
 def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
           terrain: Mapping[str, Any],
           rider: Optional[Mapping[str, Any]] = None,
-          sim: Union[SimOptions, Mapping[str, Any], None] = None) -> Scene:
+          sim: Union[SimOptions, Mapping[str, Any], None] = None,
+          decorate: bool = True) -> Scene:
   """Builds a scene.
 
   Args:
@@ -71,6 +75,7 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
     terrain: A terrain config mapping (with `kind`).
     rider: A rider config, or None / {'kind': 'none'} for no rider.
     sim: Physics options (a `SimOptions` or mapping), defaults if None.
+    decorate: Build purely visual geometry (off for headless training).
 
   Returns:
     The composed `Scene`.
@@ -84,9 +89,13 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
   elif not isinstance(sim, SimOptions):
     sim = spec_utils.from_mapping(SimOptions, spec_utils.to_plain(sim), 'sim')
   rider = spec_utils.to_plain(rider)
-  if rider and rider.get('kind', 'none') != 'none':
+  rider_spec = None
+  if rider and rider.get('kind', 'none') == 'adult':
+    from bikestunts.framework import rider as rider_lib
+    rider_spec = rider_lib.RiderSpec.from_config(rider)
+  elif rider and rider.get('kind', 'none') != 'none':
     raise ValueError(f"unknown rider kind {rider.get('kind')!r}; valid "
-                     "kinds: ['none']")
+                     "kinds: ['none', 'adult']")
   arena = terrain_lib.build(terrain)
   root = arena.model
   option = root.option
@@ -99,8 +108,9 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
   option.noslip_iterations = sim.noslip_iterations
   option.impratio = sim.impratio
 
-  bike_model = bicycle.build(dataclasses.replace(spec, name=spec.name))
+  bike_model = bicycle.build(spec, decorate=decorate)
   bike_model.model = BIKE_PREFIX.rstrip('/')
+  _add_follow_camera(bike_model)
   attachment = root.attach(bike_model)
   attachment.pos = [0.0, 0.0, arena.start_height]
   if arena.start_pitch:
@@ -108,7 +118,32 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
     half = -arena.start_pitch / 2  # nose-up pitch is a negative y rotation
     attachment.quat = [math.cos(half), 0.0, math.sin(half), 0.0]
   attachment.add('freejoint', name='root')
-  return Scene(model=root, bike=spec, arena=arena, sim=sim)
+  rider_pose = None
+  if rider_spec is not None:  # in the riding pose, see rider.attach
+    rider_pose = rider_lib.attach(root, bike_model, attachment, rider_spec,
+                                  spec)
+  return Scene(model=root, bike=spec, arena=arena, sim=sim, rider=rider_spec,
+               rider_pose=rider_pose)
+
+
+FOLLOW_CAMERA = BIKE_PREFIX + 'follow'
+
+
+def _add_follow_camera(bike_model: mjcf.RootElement) -> None:
+  """A camera that follows the cycle from behind and to its right.
+
+  `trackcom` keeps a fixed world-frame offset from the cycle's centre of mass
+  (the view does not swing when the cycle turns or wobbles).
+  """
+  eye = np.array([-1.5, -2.6, 1.35])
+  target = np.array([0.6, 0.0, 0.7])
+  forward = (target - eye) / np.linalg.norm(target - eye)
+  right = np.cross(forward, [0.0, 0.0, 1.0])
+  right /= np.linalg.norm(right)
+  up = np.cross(right, forward)
+  frame = bike_model.find('body', 'frame')
+  frame.add('camera', name='follow', mode='trackcom', pos=list(eye),
+            xyaxes=list(right) + list(up), fovy=45)
 
 
 def to_xml(scene: Scene) -> tuple[str, dict]:
