@@ -54,7 +54,7 @@ def bench_bike(name: str, steps: int, speed: float, segment: int,
 
   The reported rate is the median over `repeats` runs.
   """
-  scene = scene_lib.build(load_bike(name), {'kind': 'flat'})
+  scene = scene_lib.build(load_bike(name), {'kind': 'flat'}, decorate=False)
   physics = physics_lib.BikePhysics.from_scene(scene)
   m, d = physics.model.ptr, physics.data.ptr
   rates = []
@@ -91,7 +91,7 @@ def render_section(results: Sequence[dict], command: str, speed: float,
       f'<!-- {SECTION} -->',
       '## Bicycle simulation speed',
       '',
-      f'Each bike config on flat ground, rolling at {speed:g} m/s, no rider, '
+      f'Each bike config on flat ground, rolling at {speed:g} m/s, no rider, no decorative geometry (as in training), '
       'default `SimOptions` (implicitfast, elliptic cones, Newton); single '
       'process, `mujoco.mj_step` on one core, reset to the rolling start '
       f'every {segment} steps (resets untimed); median of {repeats} runs.',

@@ -32,6 +32,9 @@ PART_CONTYPE, PART_CONAFFINITY = 2, 0
 
 _RUBBER = (0.12, 0.12, 0.12, 1.0)
 _HUB = (0.7, 0.7, 0.72, 1.0)
+_SPOKE = (0.85, 0.85, 0.88, 1.0)
+# Collision-only geoms live in a group the viewer and renderer hide by default.
+COLLISION_GROUP = 3
 
 
 @dataclasses.dataclass
@@ -222,8 +225,10 @@ def _inertial(body, pos, mass, inertia) -> None:
            fullinertia=[ixx, iyy, izz, 0.0, ixz, 0.0])
 
 
-def _add_wheel(parent, name: str, wheel: Wheel, hub_pos, contact: Contact):
-  """Adds a wheel body with its hinge, collision tire and visual hub."""
+def _add_wheel(parent, name: str, wheel: Wheel, hub_pos, contact: Contact,
+               decorate: bool):
+  """Adds a wheel body with its hinge, collision tire and (if `decorate`)
+  a visual tire ring, rim, hub and spokes."""
   body = parent.add('body', name=name, pos=list(hub_pos))
   body.add('joint', name=name, type='hinge', axis=[0, 1, 0])
   i_diam, i_axial = wheel.inertia
@@ -235,16 +240,33 @@ def _add_wheel(parent, name: str, wheel: Wheel, hub_pos, contact: Contact):
   body.add('geom', name=f'{name}_tire', type=wheel.tire_shape, size=size,
            zaxis=[0, 1, 0], rgba=_RUBBER, friction=[contact.friction, 0, 0],
            condim=3, solref=list(contact.solref), solimp=list(contact.solimp),
-           contype=WHEEL_CONTYPE, conaffinity=WHEEL_CONAFFINITY, group=0)
-  # Visual only: hub and two spokes so that rotation can be seen.
+           contype=WHEEL_CONTYPE, conaffinity=WHEEL_CONAFFINITY,
+           group=COLLISION_GROUP)
+  if not decorate:
+    return body
+  # Visual only: a tire ring, a rim, a hub and spokes.
+  tube = max(half, 0.006)
+  ring = 28
+  for k in range(ring):
+    a0, a1 = 2 * math.pi * k / ring, 2 * math.pi * (k + 1) / ring
+    for label, radius, thickness, rgba in (
+        ('tread', wheel.radius - tube, tube, _RUBBER),
+        ('rim', wheel.radius - 2 * tube - 0.006, 0.006, _HUB)):
+      p0 = [radius * math.cos(a0), 0, radius * math.sin(a0)]
+      p1 = [radius * math.cos(a1), 0, radius * math.sin(a1)]
+      body.add('geom', name=f'{name}_{label}{k}', type='capsule',
+               fromto=p0 + p1, size=[thickness], rgba=rgba, contype=0,
+               conaffinity=0, group=1, mass=0)
   body.add('geom', name=f'{name}_hub', type='cylinder',
            size=[0.03, max(half, 0.02) + 0.005], zaxis=[0, 1, 0], rgba=_HUB,
            contype=0, conaffinity=0, group=1, mass=0)
-  for k, angle in enumerate((0.0, math.pi / 2)):
-    direction = np.array([math.cos(angle), 0, math.sin(angle)])
-    end = direction * wheel.radius * 0.95
+  spokes = 8
+  for k in range(spokes):
+    angle = math.pi * k / spokes
+    end = np.array([math.cos(angle), 0, math.sin(angle)]) * (
+        wheel.radius - 2 * tube)
     body.add('geom', name=f'{name}_spoke{k}', type='capsule',
-             fromto=list(-end) + list(end), size=[0.004], rgba=_HUB,
+             fromto=list(-end) + list(end), size=[0.0015], rgba=_SPOKE,
              contype=0, conaffinity=0, group=1, mass=0)
   return body
 
@@ -280,11 +302,13 @@ def _add_crank(parent, spec: BicycleSpec, axle_pos) -> None:
               rgba=(0.2, 0.8, 0.2, 0.6), group=3)
 
 
-def build(spec: BicycleSpec) -> mjcf.RootElement:
+def build(spec: BicycleSpec, decorate: bool = True) -> mjcf.RootElement:
   """Builds the MJCF model of a cycle.
 
   Args:
     spec: The cycle's parameters.
+    decorate: Add the purely visual wheel geometry (rings, rims, spokes);
+      off for fast headless simulation (the physics is identical).
 
   Returns:
     An `mjcf.RootElement` whose worldbody holds one body, ``frame``, to be
@@ -299,7 +323,8 @@ def build(spec: BicycleSpec) -> mjcf.RootElement:
   rear_r = spec.rear_wheel.radius
   rear_hub = np.array([0.0, 0.0, rear_r])
   seat = np.array([spec.seat[0], 0.0, spec.seat[1]])
-  _add_wheel(frame, 'rear_wheel', spec.rear_wheel, rear_hub, spec.contact)
+  _add_wheel(frame, 'rear_wheel', spec.rear_wheel, rear_hub, spec.contact,
+             decorate)
   frame.add('site', name='seat', pos=list(seat), size=[0.02],
             rgba=(0.2, 0.2, 0.9, 0.6), group=3)
   frame.add('geom', name='saddle', type='ellipsoid', pos=list(seat - [0, 0, 0.02]),
@@ -326,7 +351,7 @@ def build(spec: BicycleSpec) -> mjcf.RootElement:
     _inertial(fork_body, np.array([spec.fork.com[0], 0, spec.fork.com[1]])
               - head_low, spec.fork.mass, spec.fork.inertia)
     _add_wheel(fork_body, 'front_wheel', spec.front_wheel,
-               front_hub - head_low, spec.contact)
+               front_hub - head_low, spec.contact, decorate)
     # Fork blades to the hub, steerer up the head tube, handlebar.
     for side in (1, -1):
       blade_end = front_hub - head_low + [0, side * 0.04, 0]
