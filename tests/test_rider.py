@@ -14,9 +14,6 @@ from bikestunts.framework import rider as rider_lib
 from bikestunts.framework import scene as scene_lib
 from bikestunts.framework import spec_utils
 
-FLAT = {'kind': 'flat'}
-
-
 def _terrain():
   return spec_utils.load_config('terrain', 'flat')
 
@@ -143,24 +140,34 @@ def test_ik_reaches_random_targets(bike):
     angle = math.acos(np.clip((np.trace(want.T @ torso) - 1) / 2, -1, 1))
     worst['torso'] = max(worst['torso'], angle)
   assert tested >= 45, tested
-  print(bike, tested, worst)
   assert worst['hand_foot'] < 0.005, worst
   assert worst['pelvis'] < 0.01, worst
   assert worst['torso'] < math.radians(1), worst
 
 
-def test_export_rider(tmp_path):
-  from bikestunts.framework import export
-  scene = _scene('road')
-  path = export.export(scene, str(tmp_path / 'x.xml'))
-  model = mujoco.MjModel.from_xml_path(path)
-  assert model.nu == physics_lib.BikePhysics.from_scene(scene).model.nu
-  assert model.neq >= 5
+def test_export_cli_with_rider(tmp_path):
+  import os
+  import subprocess
+  import sys
+  exe = os.path.join(os.path.dirname(sys.executable), 'bikestunts-export')
+  out = subprocess.run([exe, 'bike=road', 'terrain=flat', 'rider=adult',
+                        'out=x.xml'], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=120)
+  assert out.returncode == 0, out.stderr
+  model = mujoco.MjModel.from_xml_path(str(tmp_path / 'x.xml'))
+  assert model.nu == physics_lib.BikePhysics.from_scene(
+      _scene('road')).model.nu
+  names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_EQUALITY, i)
+           for i in range(model.neq)]
+  assert {'rider_seat_weld', 'left_hand_grip', 'right_foot_pedal'} <= set(
+      names)
 
 
-def test_holds_pose_on_a_stand():
+@pytest.mark.parametrize('bike,seated', [('road', True), ('road', False),
+                                         ('bmx', False)])
+def test_holds_pose_on_a_stand(bike, seated):
   """Bike frame welded to the world: the servos hold the default pose."""
-  scene = _scene('road')
+  scene = _scene(bike, {'seated': seated})
   frame = scene.model.find('body', 'bike/frame')
   scene.model.equality.add('weld', name='stand', body1=frame)
   physics = physics_lib.BikePhysics.from_scene(scene)
@@ -174,5 +181,7 @@ def test_holds_pose_on_a_stand():
         worst = max(worst, np.linalg.norm(site[f'rider/{a}_{s}']
                                           - site[f'bike/{a}_{s}']))
   assert np.all(np.isfinite(physics.data.qpos))
-  print('stand', worst)
   assert worst < 0.005, worst
+  drift = max(abs(physics.named.data.qpos['rider/' + j].item() - v)
+              for j, v in scene.rider_pose.joints.items())
+  assert drift < math.radians(5), math.degrees(drift)

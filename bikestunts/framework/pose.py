@@ -38,7 +38,12 @@ def _ry(a):
 
 
 def _unit(v):
-  return v / np.linalg.norm(v)
+  return v / math.sqrt(v @ v)
+
+
+def _cross(a, b):
+  return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                   a[0] * b[1] - a[1] * b[0]])
 
 
 def _yxz(r: np.ndarray):
@@ -190,7 +195,7 @@ class Pose:
   def out_of_range(self):
     """Names of joints whose target is outside the joint's range."""
     out = []
-    for name, _, _, _, (lo, hi) in rider_lib.joints():
+    for name, _, _, _, (lo, hi) in _JOINTS:
       if not lo - 1e-9 <= self.joints[name] <= hi + 1e-9:
         out.append(name)
     return out
@@ -203,7 +208,7 @@ def _two_link(root, target, l1, l2, bow):
   towards the target (or folded if too close).
   """
   d = target - root
-  dist = float(np.linalg.norm(d))
+  dist = math.sqrt(d @ d)
   dhat = d / dist
   b = bow - (bow @ dhat) * dhat
   b = _unit(b)
@@ -226,16 +231,23 @@ def _limb_frame(direction, child_dir, bend_sign, fallback_x):
     perp = fallback_x - (fallback_x @ z) * z
     bend_sign = 1.0
   x = _unit(bend_sign * perp)
-  y = np.cross(z, x)
+  y = _cross(z, x)
   return np.column_stack([x, y, z])
 
 
+_JOINTS = rider_lib.joints()
+_AXES = {}
+for _name, _, _, _axis, _ in _JOINTS:
+  _prefix = _name.rsplit('_', 1)[0] + '_'
+  _AXES.setdefault(_prefix, []).append(_axis)
+
+
 def _joint_axes(prefix):
-  return [ax for name, _, _, ax, _ in rider_lib.joints()
-          if name.startswith(prefix)]
+  """Axes of the hinges named `prefix`* (e.g. 'hip_left_'), in order."""
+  return _AXES[prefix]
 
 
-_ANKLE_RANGE = [rng for name, _, _, _, rng in rider_lib.joints()
+_ANKLE_RANGE = [rng for name, _, _, _, rng in _JOINTS
                 if name == 'ankle_left'][0]
 
 
@@ -244,10 +256,10 @@ def _leg(hip, pedal, r_pel, geo, knee_out, foot_pitch, sgn, side):
   d = _unit(pedal - hip)
   bow = math.cos(knee_out) * _EX + math.sin(knee_out) * sgn * _EY
   b = _unit(bow - (bow @ d) * d)
-  n = _unit(np.cross(b, d))  # leg plane normal = every leg frame's y
+  n = _unit(_cross(b, d))  # leg plane normal = every leg frame's y
   x0 = _unit(_EX - (_EX @ n) * n)
   x_f = _rot(n, foot_pitch) @ x0
-  z_f = np.cross(x_f, n)
+  z_f = _cross(x_f, n)
   r_foot = np.column_stack([x_f, n, z_f])
   ankle = pedal - r_foot @ geo.ball
   knee, ok = _two_link(hip, ankle, geo.thigh, geo.shank, b)

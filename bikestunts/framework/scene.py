@@ -1,4 +1,4 @@
-"""Composes a terrain, a cycle and (later) a rider into one MJCF scene."""
+"""Composes a terrain, a cycle and optionally a rider into one MJCF scene."""
 
 from __future__ import annotations
 
@@ -73,7 +73,8 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
   Args:
     bike: A `BicycleSpec` or a bike config mapping.
     terrain: A terrain config mapping (with `kind`).
-    rider: A rider config, or None / {'kind': 'none'} for no rider.
+    rider: A rider config ({'kind': 'adult', ...}, see rider.RiderSpec), or
+      None / {'kind': 'none'} for no rider.
     sim: Physics options (a `SimOptions` or mapping), defaults if None.
     decorate: Build purely visual geometry (off for headless training).
 
