@@ -45,6 +45,17 @@ def test_compiles_with_servos_and_equalities(bike):
     assert physics.named.data.eq_active[eq]
   assert scene.rider_pose.reachable
   assert scene.rider_pose.out_of_range() == []
+  # In the default pose every rider equality (weld relpose included) holds.
+  rider_lib.set_pose(physics, scene.rider_pose)
+  m, d = physics.model, physics.data
+  ids = [m.name2id(n, 'equality') for n in ('rider_seat_weld',
+                                            'left_hand_grip',
+                                            'right_foot_pedal')]
+  rows = [i for i in range(d.nefc)
+          if d.efc_type[i] == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+          and d.efc_id[i] in ids]
+  assert len(rows) == 12
+  assert np.abs(d.efc_pos[rows]).max() < 1e-9
 
 
 def test_servo_force_ranges_follow_table4_and_overrides():
