@@ -1,0 +1,194 @@
+"""The rider's control layer: high-level commands to servo targets.
+
+Every effect of a controller on the cycle goes through the rider's body, as
+in the paper: a command (handlebar angle, driven-wheel speed, brakes, pelvis
+and torso offsets) becomes a `pose.PoseTarget`, inverse kinematics turns it
+into a target angle for every servo, and the torque-limited servos move the
+limbs whose hands and feet are joined to the grips and pedals. The steer
+hinge is passive: the arms turn the bar. The legs turn the cranks, which
+drive the wheel through the chain.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Optional, Sequence
+
+import numpy as np
+
+from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import pose as pose_lib
+from bikestunts.framework import rider as rider_lib
+
+P = physics_lib.P
+R = 'rider/'
+
+
+@dataclasses.dataclass
+class Command:
+  """What a controller asks of the rider for one control step.
+
+  Attributes:
+    handlebar: Handlebar angle target θ̃, rad (> 0 turns left).
+    wheel_speed: Target linear speed of the driven wheel, m/s (0 holds the
+      cranks still); None lets the feet ride the pedals without pushing
+      (coasting, or freewheeling with the chain off).
+    front_brake: Front brake torque, N m.
+    rear_brake: Rear brake torque, N m.
+    pelvis: Pelvis offset (x̃, ỹ, z̃) from the default riding pose in the
+      bicycle frame, m (acts while standing; the seat weld holds it seated).
+    torso: Torso orientation offset (φ̃, ψ̃, χ̃) from the default, rad.
+    seated: Seat weld on (True) or off (False); None leaves it as it is.
+  """
+  handlebar: float = 0.0
+  wheel_speed: Optional[float] = None
+  front_brake: float = 0.0
+  rear_brake: float = 0.0
+  pelvis: Sequence[float] = (0.0, 0.0, 0.0)
+  torso: Sequence[float] = (0.0, 0.0, 0.0)
+  seated: Optional[bool] = None
+
+
+class RiderControl:
+  """Turns `Command`s into servo targets for a scene with a rider.
+
+  Args:
+    physics: A `BikePhysics` of a scene built with a rider.
+    control_dt: Control period, s (the paper's 0.01 s).
+    speed_gain: Proportional gain of the cadence on the driven-wheel speed
+      error (1/1: an error of 1 m/s adds 1 m/s worth of cadence).
+    max_lead: Bound on the crank reference's lead over the crank, rad.
+  """
+
+  def __init__(self, physics: physics_lib.BikePhysics,
+               control_dt: float = 0.01, speed_gain: float = 1.0,
+               max_lead: float = 0.6):
+    scene = physics.scene
+    if scene.rider is None:
+      raise ValueError('RiderControl needs a scene with a rider '
+                       "(rider=adult), got rider 'none'")
+    self.physics = physics
+    self.control_dt = control_dt
+    self.substeps = max(1, int(round(control_dt / physics.model.opt.timestep)))
+    self.speed_gain, self.max_lead = speed_gain, max_lead
+    self.bike_geometry = pose_lib.BikeGeometry.from_spec(scene.bike)
+    self.rider_geometry = rider_lib.geometry(scene.rider)
+    self.default = pose_lib.default_target(self.bike_geometry,
+                                           self.rider_geometry)
+    self.has_handlebar = not scene.bike.is_unicycle
+    model = physics.model
+    names = list(scene.rider_pose.joints)
+    self._joint_names = names
+    self._ctrl_ids = np.array([model.name2id(R + n, 'actuator')
+                               for n in names])
+    self._crank_dof = model.jnt_dofadr[model.name2id(P + 'crank', 'joint')]
+    self._crank_qpos = model.jnt_qposadr[model.name2id(P + 'crank', 'joint')]
+    driven = physics.driven_wheel()
+    self._driven_dof = model.jnt_dofadr[model.name2id(P + driven, 'joint')]
+    self._driven_radius = physics.wheel_radius(driven)
+    self._ratio = physics.gear_ratio()
+    self._seat_weld = model.name2id(rider_lib.SEAT_WELD, 'equality')
+    # Position servos damp joint velocity toward zero; adding (kv / kp) times
+    # the target's velocity to the target makes them track a moving target
+    # (kp (q* - q) + kv (q̇* - q̇)), which pedalling needs.
+    # Only the legs: their sustained motion is pedalling, while a step in the
+    # handlebar target must not become a velocity kick.
+    kp = model.actuator_gainprm[self._ctrl_ids, 0]
+    kv = -model.actuator_biasprm[self._ctrl_ids, 2]
+    legs = np.array([n.split('_')[0] in ('hip', 'knee', 'ankle')
+                     for n in names])
+    self._velocity_lead = np.where(legs, kv / kp, 0.0)
+    self._previous: Optional[np.ndarray] = None
+    self._crank_ref: Optional[float] = None
+    self.last_pose: Optional[pose_lib.Pose] = None
+
+  def reset(self) -> None:
+    """Forgets the previous targets (call after moving the state by hand)."""
+    self._previous = None
+    self._crank_ref = None
+
+  def driven_wheel_speed(self) -> float:
+    """Linear speed of the driven wheel (spin x radius), m/s."""
+    return float(self.physics.data.qvel[self._driven_dof] * self._driven_radius)
+
+  def crank_target(self, wheel_speed: Optional[float]) -> float:
+    """Crank angle target that makes the legs pedal toward `wheel_speed`.
+
+    The reference advances at the cadence that gives `wheel_speed` (plus a
+    proportional correction of the speed error) and is kept within
+    `max_lead` of the actual crank, so it cannot wind up.
+    """
+    data = self.physics.data
+    crank = float(data.qpos[self._crank_qpos])
+    if wheel_speed is None or not self.physics.chain_engaged():
+      self._crank_ref = None  # feet rest on the pedals and follow them
+      return crank
+    scale = 1.0 / (self._driven_radius * self._ratio)  # m/s -> crank rad/s
+    error = wheel_speed - self.driven_wheel_speed()
+    omega_ref = (wheel_speed + self.speed_gain * error) * scale
+    ref = crank if self._crank_ref is None else self._crank_ref
+    ref += omega_ref * self.control_dt
+    self._crank_ref = float(np.clip(ref, crank - self.max_lead,
+                                    crank + self.max_lead))
+    return self._crank_ref
+
+  def target(self, command: Command) -> pose_lib.PoseTarget:
+    """The full-body pose target for a command."""
+    d = self.default
+    return dataclasses.replace(
+        d, pelvis=d.pelvis + np.asarray(command.pelvis, float),
+        torso=d.torso + np.asarray(command.torso, float),
+        steer=command.handlebar if self.has_handlebar else 0.0,
+        crank=self.crank_target(command.wheel_speed))
+
+  def apply(self, command: Command) -> pose_lib.Pose:
+    """Writes servo targets, brakes and the seat weld for one control step."""
+    physics = self.physics
+    pose = pose_lib.solve(self.bike_geometry, self.rider_geometry,
+                          self.target(command))
+    q = np.fromiter((pose.joints[n] for n in self._joint_names), float,
+                    len(self._joint_names))
+    pedalling = self._crank_ref is not None
+    rate = (np.zeros_like(q) if self._previous is None or not pedalling
+            else (q - self._previous) / self.control_dt)
+    self._previous = q
+    physics.data.ctrl[self._ctrl_ids] = q + self._velocity_lead * rate
+    if self.has_handlebar:
+      physics.set_brake('front', command.front_brake)
+    physics.set_brake('rear', command.rear_brake)
+    if command.seated is not None:
+      physics.data.eq_active[self._seat_weld] = int(command.seated)
+    self.last_pose = pose
+    return pose
+
+  def step(self, command: Command) -> None:
+    """Applies a command and advances the physics by one control period."""
+    self.apply(command)
+    self.physics.step(nstep=self.substeps)
+
+  # ---- measurements ------------------------------------------------------
+  def attachment_error(self) -> float:
+    """Largest hand-grip / foot-pedal distance, m."""
+    named = self.physics.named.data
+    worst = 0.0
+    pairs = [('pedal_left', 'pedal_left'), ('pedal_right', 'pedal_right')]
+    if self.has_handlebar:
+      pairs += [('grip_left', 'grip_left'), ('grip_right', 'grip_right')]
+    for mine, theirs in pairs:
+      gap = named.site_xpos[R + mine] - named.site_xpos[P + theirs]
+      worst = max(worst, float(math.sqrt(gap @ gap)))
+    return worst
+
+
+def start_riding(physics: physics_lib.BikePhysics, speed: float,
+                 roll: float = 0.0, roll_rate: float = 0.0) -> None:
+  """Puts cycle and rider, in the default riding pose, rolling at `speed`."""
+  physics.set_rolling(speed, roll=roll, roll_rate=roll_rate)
+  rider_lib.set_pose(physics, physics.scene.rider_pose,
+                     steer=physics.steer_angle(), crank=physics.crank_angle())
+  # set_pose leaves the rider at rest; give it the cycle's velocity.
+  root = rider_lib.root_joint_id(physics)
+  dof = physics.model.jnt_dofadr[root]
+  physics.data.qvel[dof:dof + 3] = physics.root_qvel()[:3]
+  physics.forward()
