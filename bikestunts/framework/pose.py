@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Dict, Optional
+from typing import Dict, Mapping, Optional
 
 import numpy as np
 
@@ -37,39 +37,126 @@ def _ry(a):
   return _rot(_EY, a)
 
 
-def _unit(v):
-  return v / math.sqrt(v @ v)
+# ---- float 3-vector math for the solver's hot path. numpy's per-call
+# overhead dominates on 3-vectors, so `solve` works on tuples of floats.
+# A matrix is the tuple of its three columns (a frame's x, y, z axes).
+
+
+def _vec(a):
+  """A 3-vector (array, list or tuple) as a tuple of floats."""
+  if type(a) is np.ndarray:
+    return tuple(a.tolist())
+  return (float(a[0]), float(a[1]), float(a[2]))
+
+
+def _add(a, b):
+  return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
+
+
+def _sub(a, b):
+  return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _scale(k, a):
+  return (k * a[0], k * a[1], k * a[2])
+
+
+def _dot(a, b):
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _cross(a, b):
-  return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                   a[0] * b[1] - a[1] * b[0]])
+  return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+          a[0] * b[1] - a[1] * b[0])
 
 
-def _yxz(r: np.ndarray):
-  """Angles (a, b, c) with r = Ry(a) Rx(b) Rz(c)."""
-  b = math.asin(float(np.clip(-r[1, 2], -1.0, 1.0)))
-  a = math.atan2(r[0, 2], r[2, 2])
-  c = math.atan2(r[1, 0], r[1, 1])
-  return a, b, c
+def _norm(a):
+  return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
 
 
-def _euler_to_joints(r: np.ndarray, axes):
-  """Angles of three hinges with axes ±y, ±x, ±z (in order) giving r."""
-  a, b, c = _yxz(r)
-  return (a * axes[0][1], b * axes[1][0], c * axes[2][2])
+def _unit(a):
+  n = _norm(a)
+  return (a[0] / n, a[1] / n, a[2] / n)
 
 
-def _quat(r: np.ndarray) -> np.ndarray:
-  """Rotation matrix to a unit quaternion (w, x, y, z)."""
-  w = math.sqrt(max(0.0, 1 + r[0, 0] + r[1, 1] + r[2, 2])) / 2
-  x = math.copysign(math.sqrt(max(0.0, 1 + r[0, 0] - r[1, 1] - r[2, 2])) / 2,
-                    r[2, 1] - r[1, 2])
-  y = math.copysign(math.sqrt(max(0.0, 1 - r[0, 0] + r[1, 1] - r[2, 2])) / 2,
-                    r[0, 2] - r[2, 0])
-  z = math.copysign(math.sqrt(max(0.0, 1 - r[0, 0] - r[1, 1] + r[2, 2])) / 2,
-                    r[1, 0] - r[0, 1])
-  return _unit(np.array([w, x, y, z]))
+def _reject(v, d):
+  """Component of v normal to the unit vector d."""
+  k = _dot(v, d)
+  return (v[0] - k * d[0], v[1] - k * d[1], v[2] - k * d[2])
+
+
+def _clip(x, lo, hi):
+  return lo if x < lo else hi if x > hi else x
+
+
+def _mul(m, v):
+  """Matrix (columns) times vector."""
+  x, y, z = m
+  return (x[0] * v[0] + y[0] * v[1] + z[0] * v[2],
+          x[1] * v[0] + y[1] * v[1] + z[1] * v[2],
+          x[2] * v[0] + y[2] * v[1] + z[2] * v[2])
+
+
+def _mul_t(m, v):
+  """Transposed matrix (columns) times vector."""
+  return (_dot(m[0], v), _dot(m[1], v), _dot(m[2], v))
+
+
+def _matmul(a, b):
+  """Product of two matrices given by columns."""
+  return (_mul(a, b[0]), _mul(a, b[1]), _mul(a, b[2]))
+
+
+def _rotate(axis, angle, v):
+  """`_rot(axis, angle) @ v` with float tuples: v + s K v + (1 - c) K K v."""
+  kv = _cross(axis, v)
+  kkv = _cross(axis, kv)
+  s, c1 = math.sin(angle), 1 - math.cos(angle)
+  return (v[0] + s * kv[0] + c1 * kkv[0], v[1] + s * kv[1] + c1 * kkv[1],
+          v[2] + s * kv[2] + c1 * kkv[2])
+
+
+def _ry_cols(a):
+  """Ry(a) as columns."""
+  c, s = math.cos(a), math.sin(a)
+  return ((c, 0.0, -s), (0.0, 1.0, 0.0), (s, 0.0, c))
+
+
+def _rx_cols(a):
+  """Rx(a) as columns."""
+  c, s = math.cos(a), math.sin(a)
+  return ((1.0, 0.0, 0.0), (0.0, c, s), (0.0, -s, c))
+
+
+def _rz_cols(a):
+  """Rz(a) as columns."""
+  c, s = math.cos(a), math.sin(a)
+  return ((c, s, 0.0), (-s, c, 0.0), (0.0, 0.0, 1.0))
+
+
+def _relative_joints(parent, child, signs):
+  """Angles of three hinges (axes ±y, ±x, ±z, in order) turning the parent
+  frame into the child frame.
+
+  With r = parentᵀ child = Ry(a) Rx(b) Rz(c), returns (a, b, c) times the
+  axes' signs.
+  """
+  p0, p1, p2 = parent
+  b = math.asin(_clip(-_dot(p1, child[2]), -1.0, 1.0))
+  a = math.atan2(_dot(p0, child[2]), _dot(p2, child[2]))
+  c = math.atan2(_dot(p1, child[0]), _dot(p1, child[1]))
+  return (a * signs[0], b * signs[1], c * signs[2])
+
+
+def _quat(r) -> np.ndarray:
+  """Rotation matrix (columns) to a unit quaternion (w, x, y, z)."""
+  (r00, r10, r20), (r01, r11, r21), (r02, r12, r22) = r
+  w = math.sqrt(max(0.0, 1 + r00 + r11 + r22)) / 2
+  x = math.copysign(math.sqrt(max(0.0, 1 + r00 - r11 - r22)) / 2, r21 - r12)
+  y = math.copysign(math.sqrt(max(0.0, 1 - r00 + r11 - r22)) / 2, r02 - r20)
+  z = math.copysign(math.sqrt(max(0.0, 1 - r00 - r11 + r22)) / 2, r10 - r01)
+  n = math.sqrt(w * w + x * x + y * y + z * z)
+  return np.array([w / n, x / n, y / n, z / n])
 
 
 @dataclasses.dataclass
@@ -123,26 +210,38 @@ class BikeGeometry:
                crank_on_fork=(drive.kind == 'direct' and drive.wheel == 'front'),
                seat=np.array([spec.seat[0], 0, spec.seat[1]], float))
 
-  def _steer(self, p, steer):
-    return self.steer_point + _rot(self.steer_axis, steer) @ (
-        p - self.steer_point)
+  def _steer_all(self, points, steer):
+    """Points (float tuples) turned by `steer` about the steer axis."""
+    c, axis = _vec(self.steer_point), _vec(self.steer_axis)
+    return tuple(_add(c, _rotate(axis, steer, _sub(p, c))) for p in points)
+
+  def _grips(self, steer: float):
+    """`grips` as float tuples."""
+    if self.grip_left is None:
+      return None
+    x, y, z = _vec(self.grip_left)
+    return self._steer_all(((x, y, z), (x, -y, z)), steer)
+
+  def _pedals(self, crank: float, steer: float = 0.0):
+    """`pedals` as float tuples."""
+    k = float(self.crank_length)
+    arm = (k * math.cos(crank), 0.0, k * -math.sin(crank))  # right pedal
+    axle = _vec(self.crank_axle)
+    off = float(self.pedal_offset)
+    right = _add(_add(axle, arm), (0.0, -off, 0.0))
+    left = _add(_sub(axle, arm), (0.0, off, 0.0))
+    if self.crank_on_fork:
+      left, right = self._steer_all((left, right), steer)
+    return left, right
 
   def grips(self, steer: float):
     """(left, right) grip positions at handlebar angle `steer`."""
-    if self.grip_left is None:
-      return None
-    right = self.grip_left * [1, -1, 1]
-    return self._steer(self.grip_left, steer), self._steer(right, steer)
+    grips = self._grips(steer)
+    return None if grips is None else tuple(np.array(g) for g in grips)
 
   def pedals(self, crank: float, steer: float = 0.0):
     """(left, right) pedal positions at crank angle `crank`."""
-    c, s = math.cos(crank), math.sin(crank)
-    arm = self.crank_length * np.array([c, 0, -s])  # right pedal
-    right = self.crank_axle + arm + [0, -self.pedal_offset, 0]
-    left = self.crank_axle - arm + [0, self.pedal_offset, 0]
-    if self.crank_on_fork:
-      left, right = self._steer(left, steer), self._steer(right, steer)
-    return left, right
+    return tuple(np.array(p) for p in self._pedals(crank, steer))
 
 
 @dataclasses.dataclass
@@ -174,6 +273,34 @@ class PoseTarget:
   foot_pitch: float = 0.15
 
 
+class _Points(Mapping):
+  """Read-only name -> np.ndarray map built from float tuples on first use.
+
+  `solve` runs every control step and its caller rarely reads the points, so
+  the arrays are only made when asked for.
+  """
+
+  def __init__(self, names, values):
+    self._names, self._values, self._arrays = names, values, None
+
+  def _dict(self):
+    if self._arrays is None:
+      self._arrays = dict(zip(self._names, np.array(self._values)))
+    return self._arrays
+
+  def __getitem__(self, name):
+    return self._dict()[name]
+
+  def __iter__(self):
+    return iter(self._names)
+
+  def __len__(self):
+    return len(self._names)
+
+  def __repr__(self):
+    return repr(self._dict())
+
+
 @dataclasses.dataclass
 class Pose:
   """IK result.
@@ -184,13 +311,13 @@ class Pose:
     pelvis_quat: Pelvis orientation in the bicycle frame (w, x, y, z).
     reachable: False if a limb had to be stretched short of its target.
     points: Where the IK puts shoulders, elbows, grips, hips, knees, ankles,
-      pedals (bicycle frame), for checks and drawing.
+      pedals (bicycle frame), for checks and drawing (name -> array).
   """
   joints: Dict[str, float]
   pelvis_pos: np.ndarray
   pelvis_quat: np.ndarray
   reachable: bool
-  points: Dict[str, np.ndarray]
+  points: Mapping[str, np.ndarray]
 
   def out_of_range(self):
     """Names of joints whose target is outside the joint's range."""
@@ -207,32 +334,32 @@ def _two_link(root, target, l1, l2, bow):
   Returns (middle point, reachable). Out of reach: the chain is stretched
   towards the target (or folded if too close).
   """
-  d = target - root
-  dist = math.sqrt(d @ d)
-  dhat = d / dist
-  b = bow - (bow @ dhat) * dhat
-  b = _unit(b)
+  d = _sub(target, root)
+  dist = _norm(d)
+  dhat = _scale(1 / dist, d)
+  b = _unit(_reject(bow, dhat))
   reachable = abs(l1 - l2) <= dist <= l1 + l2
-  dc = float(np.clip(dist, abs(l1 - l2) + 1e-9, l1 + l2 - 1e-9))
+  dc = _clip(dist, abs(l1 - l2) + 1e-9, l1 + l2 - 1e-9)
   cos_a = (l1**2 + dc**2 - l2**2) / (2 * l1 * dc)
-  a = math.acos(float(np.clip(cos_a, -1, 1)))
-  return root + l1 * (math.cos(a) * dhat + math.sin(a) * b), reachable
+  a = math.acos(_clip(cos_a, -1.0, 1.0))
+  ca, sa = l1 * math.cos(a), l1 * math.sin(a)
+  return (root[0] + ca * dhat[0] + sa * b[0], root[1] + ca * dhat[1]
+          + sa * b[1], root[2] + ca * dhat[2] + sa * b[2]), reachable
 
 
 def _limb_frame(direction, child_dir, bend_sign, fallback_x):
-  """Frame of a proximal segment lying along `direction` (its -z).
+  """Frame (columns) of a proximal segment lying along `direction` (its -z).
 
   x is the component of the distal segment's direction normal to the
   proximal one, times `bend_sign` (+1: the distal segment bends towards +x).
   """
-  z = -direction
-  perp = child_dir - (child_dir @ direction) * direction
-  if np.linalg.norm(perp) < 1e-9:
-    perp = fallback_x - (fallback_x @ z) * z
+  z = _scale(-1.0, direction)
+  perp = _reject(child_dir, direction)
+  if _norm(perp) < 1e-9:
+    perp = _reject(fallback_x, z)
     bend_sign = 1.0
-  x = _unit(bend_sign * perp)
-  y = _cross(z, x)
-  return np.column_stack([x, y, z])
+  x = _unit(_scale(bend_sign, perp))
+  return x, _cross(z, x), z
 
 
 _JOINTS = rider_lib.joints()
@@ -247,103 +374,134 @@ def _joint_axes(prefix):
   return _AXES[prefix]
 
 
+def _signs(prefix):
+  """Signs of the y, x, z components of a ±y, ±x, ±z hinge triple."""
+  axes = _joint_axes(prefix)
+  return (axes[0][1], axes[1][0], axes[2][2])
+
+
 _ANKLE_RANGE = [rng for name, _, _, _, rng in _JOINTS
                 if name == 'ankle_left'][0]
+_PELVIS_SIGNS = _signs('pelvis_')
+# Per side: (side, y sign, shoulder signs, hip signs, joint and point names).
+_SIDES = tuple(
+    (side, sgn, _signs(f'shoulder_{side}_'), _signs(f'hip_{side}_'),
+     tuple(f'{j}_{side}' + ('' if j in ('knee', 'ankle', 'elbow') else f'_{k}')
+           for j, k in (('scapula', 'elevation'), ('scapula', 'protraction'),
+                        ('wrist', 'flex'), ('wrist', 'dev'),
+                        ('shoulder', 'flex'), ('shoulder', 'abd'),
+                        ('shoulder', 'rot'), ('elbow', ''), ('hip', 'flex'),
+                        ('hip', 'abd'), ('hip', 'rot'), ('knee', ''),
+                        ('ankle', ''))),
+     tuple(f'{p}_{side}' for p in ('shoulder', 'elbow', 'grip', 'hip', 'knee',
+                                   'ankle', 'pedal')))
+    for side, sgn in (('left', 1.0), ('right', -1.0)))
 
 
-def _leg(hip, pedal, r_pel, geo, knee_out, foot_pitch, sgn, side):
-  """Hip, knee and ankle angles putting the foot's pedal site on `pedal`."""
-  d = _unit(pedal - hip)
-  bow = math.cos(knee_out) * _EX + math.sin(knee_out) * sgn * _EY
-  b = _unit(bow - (bow @ d) * d)
-  n = _unit(_cross(b, d))  # leg plane normal = every leg frame's y
-  x0 = _unit(_EX - (_EX @ n) * n)
-  x_f = _rot(n, foot_pitch) @ x0
+def _leg_plane(hip, pedal, knee_out, sgn):
+  """The leg plane for a hip and pedal: (knee bow b, normal n, foot x0).
+
+  b is the direction the knee bows in, normal to the hip-pedal line; n the
+  plane normal (every leg frame's y); x0 the foot's x at zero pitch.
+  """
+  d = _unit(_sub(pedal, hip))
+  bow = (math.cos(knee_out), math.sin(knee_out) * sgn, 0.0)
+  b = _unit(_reject(bow, d))
+  n = _unit(_cross(b, d))
+  x0 = _unit(_reject((1.0, 0.0, 0.0), n))
+  return b, n, x0
+
+
+def _leg_chain(hip, pedal, plane, ball, thigh, shank, foot_pitch):
+  """Thigh frame, knee and ankle angles with the foot at `foot_pitch`.
+
+  Returns (thigh frame, knee angle, ankle angle, knee point, ankle point,
+  reachable).
+  """
+  b, n, x0 = plane
+  x_f = _rotate(n, foot_pitch, x0)
   z_f = _cross(x_f, n)
-  r_foot = np.column_stack([x_f, n, z_f])
-  ankle = pedal - r_foot @ geo.ball
-  knee, ok = _two_link(hip, ankle, geo.thigh, geo.shank, b)
-  t = _unit(knee - hip)
-  s = _unit(ankle - knee) if ok else t
+  ankle = _sub(pedal, _mul((x_f, n, z_f), ball))
+  knee, ok = _two_link(hip, ankle, thigh, shank, b)
+  t = _unit(_sub(knee, hip))
+  s = _unit(_sub(ankle, knee)) if ok else t
   r_th = _limb_frame(t, s, -1.0, b)
-  kn = math.atan2(-s @ r_th[:, 0], -s @ r_th[:, 2])
-  q = _euler_to_joints(r_pel.T @ r_th, _joint_axes(f'hip_{side}_'))
-  local = (r_th @ _ry(kn)).T @ x_f
-  joints = {f'hip_{side}_flex': q[0], f'hip_{side}_abd': q[1],
-            f'hip_{side}_rot': q[2], f'knee_{side}': kn,
-            f'ankle_{side}': math.atan2(local[2], local[0])}
-  points = {f'hip_{side}': hip, f'knee_{side}': knee,
-            f'ankle_{side}': ankle, f'pedal_{side}': pedal}
-  return joints, points, ok
+  kn = math.atan2(-_dot(s, r_th[0]), -_dot(s, r_th[2]))
+  # The foot's x in the shank frame r_th Ry(kn).
+  fx, fz = _dot(r_th[0], x_f), _dot(r_th[2], x_f)
+  c, sn = math.cos(kn), math.sin(kn)
+  ank = math.atan2(sn * fx + c * fz, c * fx - sn * fz)
+  return r_th, kn, ank, knee, ankle, ok
 
 
 def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
           target: PoseTarget) -> Pose:
   """Joint targets that put hands on grips and feet on pedals."""
-  joints = {}
-  points = {}
-  reachable = True
-  r_pel = _ry(target.pelvis_pitch)
+  # Python floats throughout: numpy scalars would make every operation slow.
+  steer, crank = float(target.steer), float(target.crank)
+  elbow_out, knee_out = float(target.elbow_out), float(target.knee_out)
+  r_pel = _ry_cols(float(target.pelvis_pitch))
   p_pel = np.asarray(target.pelvis, float)
-  phi, psi, chi = target.torso
-  r_torso = _ry(phi) @ _rot(_EX, psi) @ _rot(_EZ, chi)
-  q = _euler_to_joints(r_pel.T @ r_torso, _joint_axes('pelvis_'))
-  joints.update(pelvis_sagittal=q[0], pelvis_coronal=q[1],
+  pel = _vec(p_pel)
+  phi, psi, chi = _vec(target.torso)
+  r_torso = _matmul(_matmul(_ry_cols(phi), _rx_cols(psi)), _rz_cols(chi))
+  q = _relative_joints(r_pel, r_torso, _PELVIS_SIGNS)
+  joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
                 pelvis_transverse=q[2])
-  p_torso = p_pel + r_pel @ geo.lumbar
-  grips = bike.grips(target.steer)
-  pedals = bike.pedals(target.crank, target.steer)
-  for k, (side, sgn) in enumerate((('left', 1.0), ('right', -1.0))):
-    mirror = np.array([1.0, sgn, 1.0])
+  point_names, point_values = [], []
+  reachable = True
+  p_torso = _add(pel, _mul(r_pel, _vec(geo.lumbar)))
+  sc_joint, clavicle, hip_offset = (_vec(geo.sc_joint), _vec(geo.clavicle),
+                                    _vec(geo.hip))
+  ball, thigh, shank = _vec(geo.ball), float(geo.thigh), float(geo.shank)
+  upper_arm, l2 = float(geo.upper_arm), float(geo.forearm + geo.grip)
+  grips = bike._grips(steer)
+  pedals = bike._pedals(crank, steer)
+  lo, hi = _ANKLE_RANGE
+  for k, (side, sgn, arm_signs, leg_signs, names, pnames) in enumerate(_SIDES):
     # ---- arm: scapula fixed at 0, wrist straight.
-    joints[f'scapula_{side}_elevation'] = 0.0
-    joints[f'scapula_{side}_protraction'] = 0.0
-    joints[f'wrist_{side}_flex'] = 0.0
-    joints[f'wrist_{side}_dev'] = 0.0
-    r_parent = r_torso
-    shoulder = p_torso + r_torso @ (geo.sc_joint * mirror
-                                    + geo.clavicle * mirror)
-    points[f'shoulder_{side}'] = shoulder
-    l2 = geo.forearm + geo.grip
+    shoulder = _add(p_torso, _mul(r_torso, (
+        sc_joint[0] + clavicle[0], sgn * sc_joint[1] + sgn * clavicle[1],
+        sc_joint[2] + clavicle[2])))
+    point_names.append(pnames[0])
+    point_values.append(shoulder)
     if grips is not None:
       grip = grips[k]
-      bow = (math.cos(target.elbow_out) * -_EZ
-             + math.sin(target.elbow_out) * sgn * _EY)
-      elbow, ok = _two_link(shoulder, grip, geo.upper_arm, l2, bow)
+      bow = (0.0, math.sin(elbow_out) * sgn, -math.cos(elbow_out))
+      elbow, ok = _two_link(shoulder, grip, upper_arm, l2, bow)
       reachable &= ok
-      u = _unit(elbow - shoulder)
-      f = _unit(grip - elbow) if ok else u
-      r_ua = _limb_frame(u, f, 1.0, r_parent[:, 0])
-      e = math.atan2(f @ r_ua[:, 0], -f @ r_ua[:, 2])
-      q = _euler_to_joints(r_parent.T @ r_ua,
-                           _joint_axes(f'shoulder_{side}_'))
-      points[f'elbow_{side}'] = elbow
-      points[f'grip_{side}'] = elbow + l2 * f
+      u = _unit(_sub(elbow, shoulder))
+      f = _unit(_sub(grip, elbow)) if ok else u
+      r_ua = _limb_frame(u, f, 1.0, r_torso[0])
+      e = math.atan2(_dot(f, r_ua[0]), -_dot(f, r_ua[2]))
+      q = _relative_joints(r_torso, r_ua, arm_signs)
+      point_names += pnames[1:3]
+      point_values += (elbow, _add(elbow, _scale(l2, f)))
     else:  # no handlebar: arms hang
       q, e = (0.0, 0.0, 0.0), 0.0
-    joints[f'shoulder_{side}_flex'] = q[0]
-    joints[f'shoulder_{side}_abd'] = q[1]
-    joints[f'shoulder_{side}_rot'] = q[2]
-    joints[f'elbow_{side}'] = e
     # ---- leg: the foot keeps its pitch in the leg plane, or pitches further
     # (toe down or up) when the ankle would leave its range.
-    hip = p_pel + r_pel @ (geo.hip * mirror)
+    hip = _add(pel, _mul(r_pel, (hip_offset[0], sgn * hip_offset[1],
+                                 hip_offset[2])))
     pedal = pedals[k]
-    lo, hi = _ANKLE_RANGE
-    pitch = target.foot_pitch
+    pitch = float(target.foot_pitch)
+    plane = _leg_plane(hip, pedal, knee_out, sgn)
     for _ in range(20):
-      leg = _leg(hip, pedal, r_pel, geo, target.knee_out, pitch, sgn, side)
-      excess = leg[0][f'ankle_{side}'] - float(np.clip(
-          leg[0][f'ankle_{side}'], lo, hi))
+      chain = _leg_chain(hip, pedal, plane, ball, thigh, shank, pitch)
+      excess = chain[2] - _clip(chain[2], lo, hi)
       if abs(excess) < 1e-9:
         break
       pitch += excess
-    leg_joints, leg_points, ok = leg
+    r_th, kn, ank, knee, ankle, ok = chain
+    q_hip = _relative_joints(r_pel, r_th, leg_signs)
     reachable &= ok
-    joints.update(leg_joints)
-    points.update(leg_points)
+    joints.update(zip(names, (0.0, 0.0, 0.0, 0.0, q[0], q[1], q[2], e)
+                      + q_hip + (kn, ank)))
+    point_names += pnames[3:]
+    point_values += (hip, knee, ankle, pedal)
   return Pose(joints=joints, pelvis_pos=p_pel, pelvis_quat=_quat(r_pel),
-              reachable=bool(reachable), points=points)
+              reachable=bool(reachable),
+              points=_Points(point_names, point_values))
 
 
 def _shoulder_z(geo):
