@@ -57,12 +57,13 @@ class RiderControl:
     physics: A `BikePhysics` of a scene built with a rider.
     control_dt: Control period, s (the paper's 0.01 s).
     speed_gain: Proportional gain of the cadence on the driven-wheel speed
-      error (1/1: an error of 1 m/s adds 1 m/s worth of cadence).
+      error (3: an error of 1 m/s adds 3 m/s worth of cadence; measured
+      to hold 4 m/s within ±0.15 m/s on the road bike and BMX).
     max_lead: Bound on the crank reference's lead over the crank, rad.
   """
 
   def __init__(self, physics: physics_lib.BikePhysics,
-               control_dt: float = 0.01, speed_gain: float = 1.0,
+               control_dt: float = 0.01, speed_gain: float = 3.0,
                max_lead: float = 0.6):
     scene = physics.scene
     if scene.rider is None:

@@ -20,6 +20,9 @@ from dm_control import mjcf
 from bikestunts.framework import spec_utils
 
 GROUND_CONTYPE, GROUND_CONAFFINITY = 1, 3
+# Spacing of a plane's rendering grid, m (MuJoCo draws size / spacing quads a
+# side: 0.1 m on a 400 m plane was 4 million quads and 0.4 s a frame).
+PLANE_GRID = 2.0
 
 
 @dataclasses.dataclass
@@ -77,7 +80,7 @@ def _material(model, name: str, rgb1, rgb2, builtin: str = 'checker',
 def flat(name: str = 'flat', size: float = 200.0) -> Arena:
   """Level ground: an infinite plane (drawn `size` m across)."""
   model = _base(name)
-  _ground_geom(model, name='ground', type='plane', size=[size, size, 0.1])
+  _ground_geom(model, name='ground', type='plane', size=[size, size, PLANE_GRID])
   return Arena(model)
 
 
@@ -99,7 +102,7 @@ def slope(name: str = 'slope', angle: float = 2.5,
   model = _base(name)
   a = math.radians(angle)
   # Rotating the plane by +a about y tilts its normal forward: downhill in +x.
-  _ground_geom(model, name='ground', type='plane', size=[size, size, 0.1],
+  _ground_geom(model, name='ground', type='plane', size=[size, size, PLANE_GRID],
                quat=[math.cos(a / 2), 0.0, math.sin(a / 2), 0.0])
   return Arena(model, start_height=0.0, start_pitch=-a)
 
@@ -159,7 +162,7 @@ def bumpy(name: str = 'bumpy', seed: int = 0, resolution: float = 0.2,
             repeat=(2, 2), mark='random', markrgb=[0.35, 0.3, 0.22],
             random=0.05)
   _ground_geom(model, name='ground', type='plane', pos=[0, 0, -0.01],
-               size=[200.0, 200.0, 0.1])
+               size=[200.0, 200.0, PLANE_GRID])
   _ground_geom(model, name='bumps', type='hfield', hfield='bumps',
                material='dirt', pos=[(length - behind) / 2, 0.0, lo])
   return Arena(model, start_height=float(lo))
@@ -179,7 +182,7 @@ def stairs(name: str = 'stairs', count: int = 5, height: float = 0.15,
             repeat=(2, 2), mark='edge', markrgb=[0.4, 0.4, 0.38])
   bottom = -count * height
   _ground_geom(model, name='ground', type='plane', pos=[0, 0, bottom],
-               size=[200.0, 200.0, 0.1])
+               size=[200.0, 200.0, PLANE_GRID])
   back = 20.0
   _ground_geom(model, name='run_up', type='box',
                pos=[(run_up - back) / 2, 0, bottom / 2],
@@ -199,7 +202,7 @@ def curb(name: str = 'curb', distance: float = 5.0, height: float = 0.12,
   model = _base(name)
   _material(model, 'concrete', [0.62, 0.62, 0.6], [0.66, 0.66, 0.64],
             repeat=(1, 1), mark='edge', markrgb=[0.5, 0.5, 0.48])
-  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, 0.1])
+  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, PLANE_GRID])
   _ground_geom(model, name='curb', type='box', material='concrete',
                pos=[distance + length / 2, 0, height / 2],
                size=[length / 2, width / 2, height / 2])
@@ -225,7 +228,7 @@ def obstacle(name: str = 'obstacle', distance: float = 6.0,
                   width=64, height=64)
   model.asset.add('material', name='clown', texture='clown',
                   texrepeat=[4, 1], reflectance=0.1)
-  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, 0.1])
+  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, PLANE_GRID])
   if shape == 'cylinder':
     _ground_geom(model, name='obstacle', type='cylinder', material='clown',
                  pos=[distance, 0, height / 2],

@@ -1,0 +1,2 @@
+# No balance control: hold the default pose and coast.
+_target_: bikestunts.framework.controllers.Coast

@@ -1,0 +1,37 @@
+# bikestunts-play controller=<name> bike=<name> [video=<file.mp4>] ...
+# Rides one episode with a hand-written controller and prints a JSON summary.
+defaults:
+  - bike: road
+  - terrain: flat
+  - rider: adult
+  - controller: balance_pd
+  - _self_
+  - override hydra/job_logging: disabled
+  - override hydra/hydra_logging: disabled
+
+duration: 30.0        # s of simulated time
+speed: 4.0           # initial (and balance_pd target) forward speed, m/s
+kick_roll_rate: 0.2   # initial roll rate, rad/s (a push to recover from)
+control_dt: 0.01      # s, the paper's control period
+fall_roll: 0.8        # rad: beyond this lean the ride has failed
+video: null           # path of an MP4 to render (headless, follow camera)
+video_fps: 30
+video_width: 640
+video_height: 480
+
+sim:                  # scene.SimOptions
+  timestep: 0.002
+  integrator: implicitfast
+  cone: elliptic
+  solver: Newton
+  iterations: 50
+  tolerance: 1.0e-08
+  noslip_iterations: 0
+  impratio: 1.0
+
+hydra:
+  run:
+    dir: .
+  output_subdir: null
+  job:
+    chdir: false

@@ -1,0 +1,137 @@
+"""`bikestunts-play`: ride one episode with a controller, optionally on video.
+
+    bikestunts-play controller=balance_pd bike=road
+    bikestunts-play controller=balance_pd bike=bmx video=bmx.mp4 duration=10
+
+The last line printed is a JSON summary with at least `upright_s`,
+`mean_speed` and `max_attach_err_m`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+from typing import Any, Callable, Optional
+
+import hydra
+import numpy as np
+from omegaconf import DictConfig
+
+from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import render
+from bikestunts.framework import rider_control
+from bikestunts.framework import scene as scene_lib
+
+
+@dataclasses.dataclass
+class RideResult:
+  """Summary of one ride.
+
+  Attributes:
+    upright_s: Time ridden before falling (the whole duration if it did not).
+    fell: Whether the lean passed the fall limit.
+    mean_speed: Mean forward speed, m/s.
+    min_speed: Lowest forward speed after the first second, m/s.
+    max_speed: Highest forward speed after the first second, m/s.
+    max_attach_err_m: Largest hand-grip / foot-pedal gap, m.
+    max_abs_roll: Largest |roll|, rad.
+    video_frames: Frames written (0 without video).
+  """
+  upright_s: float
+  fell: bool
+  mean_speed: float
+  min_speed: float
+  max_speed: float
+  max_attach_err_m: float
+  max_abs_roll: float
+  video_frames: int = 0
+
+
+def ride(physics: physics_lib.BikePhysics,
+         controller: Callable[[physics_lib.BikePhysics],
+                              rider_control.Command],
+         duration: float, speed: float, kick_roll_rate: float = 0.0,
+         control_dt: float = 0.01, fall_roll: float = 0.8,
+         recorder: Optional[render.VideoRecorder] = None) -> RideResult:
+  """Rides from a rolling start until `duration` or a fall.
+
+  Args:
+    physics: A scene with a cycle and a rider.
+    controller: Called every control step; returns the rider's command.
+    duration: Simulated seconds.
+    speed: Initial forward speed, m/s.
+    kick_roll_rate: Initial roll rate, rad/s.
+    control_dt: Control period, s.
+    fall_roll: |roll| beyond which the ride has failed, rad.
+    recorder: If given, frames are captured along the ride.
+  """
+  rider_control.start_riding(physics, speed, roll_rate=kick_roll_rate)
+  control = rider_control.RiderControl(physics, control_dt=control_dt)
+  speeds, attach, rolls = [], [], []
+  fell = False
+  steps = int(round(duration / control_dt))
+  for k in range(steps):
+    control.step(controller(physics))
+    speeds.append(physics.forward_speed())
+    attach.append(control.attachment_error())
+    rolls.append(abs(physics.roll()))
+    if recorder is not None:
+      recorder.maybe_capture(physics)
+    if rolls[-1] > fall_roll or not np.isfinite(physics.data.qpos).all():
+      fell = True
+      break
+  settled = speeds[int(1.0 / control_dt):] or speeds
+  return RideResult(
+      upright_s=round(len(speeds) * control_dt if not fell else
+                      (len(speeds) - 1) * control_dt, 6),
+      fell=fell, mean_speed=float(np.mean(speeds)),
+      min_speed=float(np.min(settled)), max_speed=float(np.max(settled)),
+      max_attach_err_m=float(np.max(attach)),
+      max_abs_roll=float(np.max(rolls)),
+      video_frames=0 if recorder is None else recorder.frames)
+
+
+def run(cfg: DictConfig) -> RideResult:
+  """Builds the scene and controller from a composed config and rides."""
+  if cfg.rider.kind == 'none':
+    raise ValueError('bikestunts-play needs a rider: use rider=adult')
+  scene = scene_lib.build(cfg.bike, cfg.terrain, rider=cfg.rider, sim=cfg.sim,
+                          decorate=cfg.video is not None)
+  physics = physics_lib.BikePhysics.from_scene(scene)
+  controller = hydra.utils.instantiate(cfg.controller)
+  recorder = None
+  if cfg.video:
+    path = os.path.abspath(os.path.expanduser(cfg.video))
+    recorder = render.VideoRecorder(path, fps=cfg.video_fps,
+                                    width=cfg.video_width,
+                                    height=cfg.video_height)
+  try:
+    return ride(physics, controller, duration=cfg.duration, speed=cfg.speed,
+                kick_roll_rate=cfg.kick_roll_rate,
+                control_dt=cfg.control_dt, fall_roll=cfg.fall_roll,
+                recorder=recorder)
+  finally:
+    if recorder is not None:
+      recorder.close()
+
+
+@hydra.main(version_base=None, config_path='../conf', config_name='play')
+def _main(cfg: DictConfig) -> None:
+  result = run(cfg)
+  summary = dict(bike=cfg.bike.name, terrain=cfg.terrain.name,
+                 controller=cfg.controller._target_.rsplit('.', 1)[-1],
+                 duration=cfg.duration, **dataclasses.asdict(result))
+  if cfg.video:
+    summary['video'] = os.path.abspath(os.path.expanduser(cfg.video))
+  print(json.dumps(summary))
+
+
+def main() -> None:
+  """Console entry point."""
+  _main()  # pylint: disable=no-value-for-parameter
+
+
+if __name__ == '__main__':
+  main()

@@ -1,0 +1,135 @@
+"""The rider controls the bicycle through its body: stand checks and rides."""
+
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from bikestunts.framework import controllers
+from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import play
+from bikestunts.framework import rider as rider_lib
+from bikestunts.framework import rider_control
+from bikestunts.framework import scene as scene_lib
+from bikestunts.framework import spec_utils
+
+
+def _physics(bike, stand=False, **scene_kwargs):
+  scene = scene_lib.build(spec_utils.load_config('bike', bike),
+                          spec_utils.load_config('terrain', 'flat'),
+                          rider=spec_utils.load_config('rider', 'adult'),
+                          decorate=False, **scene_kwargs)
+  if stand:
+    # A workshop stand: the frame welded (stiffly) to the world, the ground
+    # lowered so that the wheels hang free.
+    scene.model.equality.add('weld', name='stand',
+                             body1=scene.model.find('body', 'bike/frame'),
+                             solref=[0.002, 1])
+    scene.model.find('geom', 'ground').pos = [0, 0, -0.5]
+  return physics_lib.BikePhysics.from_scene(scene)
+
+
+def _on_stand(bike):
+  physics = _physics(bike, stand=True)
+  rider_lib.set_pose(physics, physics.scene.rider_pose)
+  return physics, rider_control.RiderControl(physics)
+
+
+@pytest.mark.parametrize('bike', ['road', 'bmx'])
+def test_stand_holds_default_pose_10_s(bike):
+  physics, control = _on_stand(bike)
+  pelvis0 = physics.named.data.xpos['rider/pelvis'].copy()
+  crank0 = physics.crank_angle()
+  errors = []
+  for _ in range(1000):
+    control.step(rider_control.Command(wheel_speed=0.0))
+    errors.append(control.attachment_error())
+  assert max(errors) < 0.005
+  assert abs(physics.crank_angle() - crank0) < 0.01
+  assert np.linalg.norm(physics.named.data.xpos['rider/pelvis']
+                        - pelvis0) < 0.005
+  assert abs(physics.steer_angle()) < 0.02
+
+
+@pytest.mark.parametrize('bike', ['road', 'bmx'])
+def test_stand_handlebar_step_through_the_arms(bike):
+  physics, control = _on_stand(bike)
+  for _ in range(50):
+    control.step(rider_control.Command(wheel_speed=0.0))
+  angles = []
+  for _ in range(60):  # 0.6 s
+    control.step(rider_control.Command(handlebar=0.3, wheel_speed=0.0))
+    angles.append(physics.steer_angle())
+  angles = np.array(angles)
+  assert abs(angles[29] - 0.3) < 0.02, angles[29]   # within 0.3 s
+  assert np.all(np.abs(angles[29:] - 0.3) < 0.02)   # and stays there
+  assert control.attachment_error() < 0.005
+
+
+@pytest.mark.parametrize('bike', ['road', 'bmx'])
+def test_stand_legs_reach_commanded_wheel_speed(bike):
+  physics, control = _on_stand(bike)
+  speeds = []
+  for _ in range(300):
+    control.step(rider_control.Command(wheel_speed=4.0))
+    speeds.append(physics.rear_wheel_speed())
+  speeds = np.array(speeds)
+  # Reached within 2 s, then held: with no load on a stand the speed pulses
+  # with the pedal strokes, so the hold is checked on the 1-s mean.
+  assert np.flatnonzero(np.abs(speeds - 4.0) < 0.2)[0] < 200
+  assert abs(speeds[200:].mean() - 4.0) < 0.2
+  # With the chain released the legs cannot drive the wheel.
+  physics.set_chain(False)
+  spin = physics.rear_wheel_speed()
+  for _ in range(100):
+    control.step(rider_control.Command(wheel_speed=8.0))
+  assert abs(physics.rear_wheel_speed() - spin) < 0.1
+
+
+@pytest.mark.parametrize('bike', ['road', 'bmx'])
+def test_balance_pd_rides_30_s_at_4_mps(bike):
+  physics = _physics(bike)
+  result = play.ride(physics, controllers.BalancePD(speed=4.0),
+                     duration=30.0, speed=4.0, kick_roll_rate=0.5)
+  assert not result.fell
+  assert result.upright_s == pytest.approx(30.0)
+  assert 3.5 < result.min_speed and result.max_speed < 4.5
+  assert abs(result.mean_speed - 4.0) < 0.1
+  assert result.max_attach_err_m < 0.01
+
+
+def test_without_balance_control_it_falls():
+  physics = _physics('road')
+  result = play.ride(physics, controllers.Coast(), duration=30.0, speed=4.0,
+                     kick_roll_rate=0.5)
+  assert result.fell
+  assert result.upright_s < 10.0
+
+
+def test_play_cli_prints_json_and_writes_video(tmp_path):
+  video = tmp_path / 'ride.mp4'
+  out = subprocess.run(
+      [os.path.join(os.path.dirname(sys.executable), 'bikestunts-play'),
+       'controller=balance_pd', 'bike=road', 'duration=0.5',
+       f'video={video}', 'video_width=160', 'video_height=120',
+       'video_fps=10'],
+      capture_output=True, text=True, check=True, cwd=tmp_path)
+  summary = json.loads(out.stdout.strip().splitlines()[-1])
+  for key in ('upright_s', 'mean_speed', 'max_attach_err_m'):
+    assert key in summary
+  assert summary['upright_s'] == pytest.approx(0.5)
+  assert summary['video_frames'] == 5
+  assert video.stat().st_size > 1000
+
+
+def test_play_without_rider_fails_clearly(tmp_path):
+  out = subprocess.run(
+      [os.path.join(os.path.dirname(sys.executable), 'bikestunts-play'),
+       'rider=none', 'duration=0.1'],
+      capture_output=True, text=True, cwd=tmp_path)
+  assert out.returncode != 0
+  assert 'rider=adult' in out.stderr
