@@ -7,14 +7,24 @@ For each ``conf/bike/*.yaml``, on flat ground with the default
 are not timed). Reports steps per second (one core) and the real-time factor
 (steps/s x timestep), and rewrites the marked section of `docs/performance.md`.
 
+A second section times bicycle + rider: every bike a rider can ride, with
+`rider_control.RiderControl` turning a constant command (handlebar 0, driven
+wheel at `--speed`) into servo targets through the IK once per control step,
+then `physics.step(nstep=substeps)`; it is reset to a rolling start every
+`--rider-segment` control steps (untimed). Reports control steps per second,
+the real-time factor at the control rate, the split of a control step (IK,
+the rest of the control layer, physics) and the ratio to a bare
+`mujoco.mj_step(m, d, substeps)` loop.
+
 Usage::
 
-  bikestunts-bench --steps 20000 [--out docs/performance.md]
+  bikestunts-bench --steps 20000 --rider-steps 2000 [--out docs/performance.md]
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import glob
 import os
 import platform
@@ -29,12 +39,15 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import pose as pose_lib
+from bikestunts.framework import rider_control
 from bikestunts.framework import scene as scene_lib
 
 CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(__file__)), 'conf')
 REPO_DOCS = os.path.join(os.path.dirname(os.path.dirname(
     os.path.dirname(os.path.abspath(__file__)))), 'docs', 'performance.md')
 SECTION = 'bench:bicycles'
+RIDER_SECTION = 'bench:rider'
 
 
 def bike_configs() -> List[str]:
@@ -72,6 +85,103 @@ def bench_bike(name: str, steps: int, speed: float, segment: int,
   rate = float(np.median(rates))
   return dict(bike=name, timestep=m.opt.timestep, steps=steps, nv=m.nv,
               rate=rate, rtf=rate * m.opt.timestep)
+
+
+def load_rider(name: str = 'adult') -> dict:
+  path = os.path.join(CONF_DIR, 'rider', f'{name}.yaml')
+  return OmegaConf.to_container(OmegaConf.load(path), resolve=True)
+
+
+def rider_bikes() -> List[str]:
+  """Bike configs a rider can ride (those with pedals)."""
+  return [n for n in bike_configs() if load_bike(n)['drive']['kind'] != 'none']
+
+
+@contextlib.contextmanager
+def _timed_solve(totals: list):
+  """Adds the time of every `pose.solve` call made by the control layer to
+  totals[0] while active."""
+  solve = pose_lib.solve
+
+  def timed(*args, **kwargs):
+    t0 = time.perf_counter()
+    try:
+      return solve(*args, **kwargs)
+    finally:
+      totals[0] += time.perf_counter() - t0
+  rider_control.pose_lib.solve = timed
+  try:
+    yield
+  finally:
+    rider_control.pose_lib.solve = solve
+
+
+def bench_rider(name: str, steps: int, speed: float, segment: int,
+                repeats: int = 3) -> dict:
+  """Times `steps` control steps of bike `name` + rider riding on flat ground.
+
+  Per repeat: (1) the plain control loop (`RiderControl.step`) for the rate;
+  (2) the same loop with the control layer (`apply`, with `pose.solve` timed
+  inside it) and `physics.step` timed apart, for the split; (3) a bare
+  `mujoco.mj_step(m, d, substeps)` loop from the same starts, for the
+  framework's overhead. Medians over `repeats`.
+  """
+  scene = scene_lib.build(load_bike(name), {'kind': 'flat'}, load_rider(),
+                          decorate=False)
+  physics = physics_lib.BikePhysics.from_scene(scene)
+  control = rider_control.RiderControl(physics)
+  command = rider_control.Command(handlebar=0.0, wheel_speed=speed)
+  nsub = control.substeps
+  m, d = physics.model.ptr, physics.data.ptr
+
+  def segments():
+    done = 0
+    while done < steps:
+      rider_control.start_riding(physics, speed)
+      control.reset()
+      n = min(segment, steps - done)
+      yield n
+      done += n
+
+  loop, ik, ctl, phys, bare = [], [], [], [], []
+  for _ in range(repeats):
+    elapsed = 0.0
+    for n in segments():
+      t0 = time.perf_counter()
+      for _ in range(n):
+        control.step(command)
+      elapsed += time.perf_counter() - t0
+    loop.append(elapsed / steps)
+    t_ik, t_ctl, t_phys = [0.0], 0.0, 0.0
+    with _timed_solve(t_ik):
+      for n in segments():
+        for _ in range(n):
+          t0 = time.perf_counter()
+          control.apply(command)
+          t1 = time.perf_counter()
+          physics.step(nstep=nsub)
+          t_ctl += t1 - t0
+          t_phys += time.perf_counter() - t1
+    ik.append(t_ik[0] / steps)
+    ctl.append((t_ctl - t_ik[0]) / steps)
+    phys.append(t_phys / steps)
+    elapsed = 0.0
+    for n in segments():
+      control.apply(command)  # servo targets of the riding pose, held
+      t0 = time.perf_counter()
+      for _ in range(n):
+        mujoco.mj_step(m, d, nsub)
+      elapsed += time.perf_counter() - t0
+    bare.append(elapsed / steps)
+  per_step = float(np.median(loop))
+  bare_step = float(np.median(bare))
+  return dict(bike=name, timestep=m.opt.timestep, substeps=nsub,
+              control_dt=control.control_dt, steps=steps, nv=m.nv,
+              rate=1.0 / per_step, rtf=control.control_dt / per_step,
+              ik_us=float(np.median(ik)) * 1e6,
+              control_us=float(np.median(ctl)) * 1e6,
+              physics_us=float(np.median(phys)) * 1e6,
+              bare_rate=1.0 / bare_step, ratio=per_step / bare_step)
 
 
 def cpu_model() -> str:
@@ -112,8 +222,56 @@ def render_section(results: Sequence[dict], command: str, speed: float,
   return '\n'.join(lines) + '\n'
 
 
-def update_doc(path: str, section: str) -> None:
-  """Replaces the marked section of `path` (appends it if absent)."""
+def render_rider_section(results: Sequence[dict], command: str,
+                         speed: float, segment: int, repeats: int) -> str:
+  lines = [
+      f'<!-- {RIDER_SECTION} -->',
+      '## Bicycle + rider control step',
+      '',
+      'Each bike config a rider can ride (it needs pedals), with the adult '
+      f'rider, on flat ground, started riding at {speed:g} m/s '
+      '(`rider_control.start_riding`); every control step '
+      '`RiderControl.step` turns a constant command (handlebar 0, driven '
+      f'wheel at {speed:g} m/s) into servo targets through `pose.solve` and '
+      'advances the physics by `substeps` x timestep with '
+      '`physics.step(nstep=substeps)`. No decorative geometry, default '
+      '`SimOptions`; single process on one core; reset to the rolling start '
+      f'every {segment} control steps (resets untimed); median of {repeats} '
+      'runs.',
+      '',
+      '- Real-time factor: control steps/s x control period.',
+      '- Split (µs per control step, timed in a separate pass): IK = '
+      '`pose.solve`; control = the rest of `RiderControl.apply` (targets, '
+      'crank reference, servo and brake writes); physics = '
+      '`physics.step(nstep=substeps)` (dm_control: `mj_step2`, '
+      '`mj_step` x (substeps - 1), `mj_step1`, invalid-state check).',
+      '- Bare: `mujoco.mj_step(m, d, substeps)` on the raw pointers from '
+      'the same starts with the servo targets held; framework / bare is the '
+      'ratio of the time per control step.',
+      f'- Machine: {cpu_model()}, {os.cpu_count()} cores (shared with other '
+      'jobs, so figures are indicative)',
+      f'- Python {platform.python_version()}, MuJoCo {mujoco.__version__}',
+      f'- Command: `{command}`',
+      '',
+      '| bike | nv | timestep (s) | substeps | control steps '
+      '| control steps/s (1 core) | real-time factor (100 Hz) '
+      '| IK (µs) | control (µs) | physics (µs) '
+      '| bare mj_step control steps/s | framework / bare |',
+      '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ]
+  for r in results:
+    lines.append(
+        f"| {r['bike']} | {r['nv']} | {r['timestep']:g} | {r['substeps']} | "
+        f"{r['steps']} | {r['rate']:,.0f} | {r['rtf']:,.1f} | "
+        f"{r['ik_us']:,.0f} | {r['control_us']:,.0f} | "
+        f"{r['physics_us']:,.0f} | {r['bare_rate']:,.0f} | "
+        f"{r['ratio']:.2f} |")
+  lines.append(f'<!-- /{RIDER_SECTION} -->')
+  return '\n'.join(lines) + '\n'
+
+
+def update_doc(path: str, section: str, name: str = SECTION) -> None:
+  """Replaces section `name` of `path` (appends it if absent)."""
   text = ''
   if os.path.exists(path):
     with open(path) as f:
@@ -121,8 +279,8 @@ def update_doc(path: str, section: str) -> None:
   if not text:
     text = '# Performance\n\nMeasured figures; each section is rewritten by ' \
            'the tool named in it.\n\n'
-  pattern = re.compile(rf'<!-- {re.escape(SECTION)} -->.*?'
-                       rf'<!-- /{re.escape(SECTION)} -->\n?', re.S)
+  pattern = re.compile(rf'<!-- {re.escape(name)} -->.*?'
+                       rf'<!-- /{re.escape(name)} -->\n?', re.S)
   if pattern.search(text):
     text = pattern.sub(lambda _: section, text, count=1)
   else:
@@ -143,8 +301,14 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
                       help='timed runs per bike; the median is reported')
   parser.add_argument('--bikes', nargs='*', default=None,
                       help='bike config names (default: all in conf/bike)')
+  parser.add_argument('--rider-steps', type=int, default=2000,
+                      help='timed control steps per bike with a rider '
+                      '(0: skip the rider section)')
+  parser.add_argument('--rider-segment', type=int, default=100,
+                      help='control steps between resets to the rolling '
+                      'start')
   parser.add_argument('--out', default=REPO_DOCS,
-                      help='markdown file whose bench section is rewritten')
+                      help='markdown file whose bench sections are rewritten')
   args = parser.parse_args(argv)
   names = args.bikes or bike_configs()
   unknown = sorted(set(names) - set(bike_configs()))
@@ -156,11 +320,25 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     print(f"{name:>14s}: {r['rate']:10,.0f} steps/s  RTF {r['rtf']:7.1f}  "
           f"(dt {r['timestep']:g} s)")
     results.append(r)
+  rider_results = []
+  if args.rider_steps > 0:
+    for name in [n for n in names if n in rider_bikes()]:
+      r = bench_rider(name, args.rider_steps, args.speed, args.rider_segment,
+                      args.repeats)
+      print(f"{name + ' + rider':>22s}: {r['rate']:8,.0f} control steps/s  "
+            f"RTF {r['rtf']:5.1f}  IK {r['ik_us']:5.0f} us  control "
+            f"{r['control_us']:4.0f} us  physics {r['physics_us']:5.0f} us  "
+            f"framework/bare {r['ratio']:.2f}")
+      rider_results.append(r)
   argv_shown = list(sys.argv[1:] if argv is None else argv)
   command = ' '.join(['bikestunts-bench']
                      + [shlex.quote(a) for a in argv_shown])
   update_doc(args.out, render_section(results, command, args.speed,
                                       args.segment, args.repeats))
+  if rider_results:
+    update_doc(args.out, render_rider_section(
+        rider_results, command, args.speed, args.rider_segment,
+        args.repeats), RIDER_SECTION)
   print(f'updated {os.path.abspath(args.out)}')
 
 
