@@ -79,6 +79,13 @@ def _unit(a):
   return (a[0] / n, a[1] / n, a[2] / n)
 
 
+def _direction(a, b):
+  """Unit vector from point a to point b."""
+  x, y, z = b[0] - a[0], b[1] - a[1], b[2] - a[2]
+  n = math.sqrt(x * x + y * y + z * z)
+  return (x / n, y / n, z / n)
+
+
 def _reject(v, d):
   """Component of v normal to the unit vector d."""
   k = _dot(v, d)
@@ -109,11 +116,13 @@ def _matmul(a, b):
 
 def _rotate(axis, angle, v):
   """`_rot(axis, angle) @ v` with float tuples: v + s K v + (1 - c) K K v."""
-  kv = _cross(axis, v)
-  kkv = _cross(axis, kv)
+  ax, ay, az = axis
+  vx, vy, vz = v
+  kx, ky, kz = ay * vz - az * vy, az * vx - ax * vz, ax * vy - ay * vx
   s, c1 = math.sin(angle), 1 - math.cos(angle)
-  return (v[0] + s * kv[0] + c1 * kkv[0], v[1] + s * kv[1] + c1 * kkv[1],
-          v[2] + s * kv[2] + c1 * kkv[2])
+  return (vx + s * kx + c1 * (ay * kz - az * ky),
+          vy + s * ky + c1 * (az * kx - ax * kz),
+          vz + s * kz + c1 * (ax * ky - ay * kx))
 
 
 def _ry_cols(a):
@@ -142,10 +151,15 @@ def _relative_joints(parent, child, signs):
   axes' signs.
   """
   p0, p1, p2 = parent
-  b = math.asin(_clip(-_dot(p1, child[2]), -1.0, 1.0))
-  a = math.atan2(_dot(p0, child[2]), _dot(p2, child[2]))
-  c = math.atan2(_dot(p1, child[0]), _dot(p1, child[1]))
-  return (a * signs[0], b * signs[1], c * signs[2])
+  x, y, z = child
+  r12 = p1[0] * z[0] + p1[1] * z[1] + p1[2] * z[2]  # r[i, j] = p_i . child_j
+  r02 = p0[0] * z[0] + p0[1] * z[1] + p0[2] * z[2]
+  r22 = p2[0] * z[0] + p2[1] * z[1] + p2[2] * z[2]
+  r10 = p1[0] * x[0] + p1[1] * x[1] + p1[2] * x[2]
+  r11 = p1[0] * y[0] + p1[1] * y[1] + p1[2] * y[2]
+  b = math.asin(_clip(-r12, -1.0, 1.0))
+  return (math.atan2(r02, r22) * signs[0], b * signs[1],
+          math.atan2(r10, r11) * signs[2])
 
 
 def _quat(r) -> np.ndarray:
@@ -334,17 +348,21 @@ def _two_link(root, target, l1, l2, bow):
   Returns (middle point, reachable). Out of reach: the chain is stretched
   towards the target (or folded if too close).
   """
-  d = _sub(target, root)
-  dist = _norm(d)
-  dhat = _scale(1 / dist, d)
-  b = _unit(_reject(bow, dhat))
+  # Scalar arithmetic: this runs several times per solve.
+  dx, dy, dz = target[0] - root[0], target[1] - root[1], target[2] - root[2]
+  dist = math.sqrt(dx * dx + dy * dy + dz * dz)
+  dx, dy, dz = dx / dist, dy / dist, dz / dist
+  k = bow[0] * dx + bow[1] * dy + bow[2] * dz
+  bx, by, bz = bow[0] - k * dx, bow[1] - k * dy, bow[2] - k * dz
+  nb = math.sqrt(bx * bx + by * by + bz * bz)
+  bx, by, bz = bx / nb, by / nb, bz / nb
   reachable = abs(l1 - l2) <= dist <= l1 + l2
   dc = _clip(dist, abs(l1 - l2) + 1e-9, l1 + l2 - 1e-9)
   cos_a = (l1**2 + dc**2 - l2**2) / (2 * l1 * dc)
   a = math.acos(_clip(cos_a, -1.0, 1.0))
   ca, sa = l1 * math.cos(a), l1 * math.sin(a)
-  return (root[0] + ca * dhat[0] + sa * b[0], root[1] + ca * dhat[1]
-          + sa * b[1], root[2] + ca * dhat[2] + sa * b[2]), reachable
+  return (root[0] + ca * dx + sa * bx, root[1] + ca * dy + sa * by,
+          root[2] + ca * dz + sa * bz), reachable
 
 
 def _limb_frame(direction, child_dir, bend_sign, fallback_x):
@@ -353,13 +371,17 @@ def _limb_frame(direction, child_dir, bend_sign, fallback_x):
   x is the component of the distal segment's direction normal to the
   proximal one, times `bend_sign` (+1: the distal segment bends towards +x).
   """
-  z = _scale(-1.0, direction)
-  perp = _reject(child_dir, direction)
-  if _norm(perp) < 1e-9:
-    perp = _reject(fallback_x, z)
+  zx, zy, zz = z = (-direction[0], -direction[1], -direction[2])
+  px, py, pz = _reject(child_dir, direction)
+  n = math.sqrt(px * px + py * py + pz * pz)
+  if n < 1e-9:
+    px, py, pz = _reject(fallback_x, z)
     bend_sign = 1.0
-  x = _unit(_scale(bend_sign, perp))
-  return x, _cross(z, x), z
+    n = math.sqrt(px * px + py * py + pz * pz)
+  k = bend_sign / n
+  xx, xy, xz = k * px, k * py, k * pz
+  return (xx, xy, xz), (zy * xz - zz * xy, zz * xx - zx * xz,
+                        zx * xy - zy * xx), z
 
 
 _JOINTS = rider_lib.joints()
@@ -404,7 +426,7 @@ def _leg_plane(hip, pedal, knee_out, sgn):
   b is the direction the knee bows in, normal to the hip-pedal line; n the
   plane normal (every leg frame's y); x0 the foot's x at zero pitch.
   """
-  d = _unit(_sub(pedal, hip))
+  d = _direction(hip, pedal)
   bow = (math.cos(knee_out), math.sin(knee_out) * sgn, 0.0)
   b = _unit(_reject(bow, d))
   n = _unit(_cross(b, d))
@@ -421,14 +443,20 @@ def _leg_chain(hip, pedal, plane, ball, thigh, shank, foot_pitch):
   b, n, x0 = plane
   x_f = _rotate(n, foot_pitch, x0)
   z_f = _cross(x_f, n)
-  ankle = _sub(pedal, _mul((x_f, n, z_f), ball))
+  bx, by, bz = ball  # ankle -> pedal site in the foot frame
+  ankle = (pedal[0] - x_f[0] * bx - n[0] * by - z_f[0] * bz,
+           pedal[1] - x_f[1] * bx - n[1] * by - z_f[1] * bz,
+           pedal[2] - x_f[2] * bx - n[2] * by - z_f[2] * bz)
   knee, ok = _two_link(hip, ankle, thigh, shank, b)
-  t = _unit(_sub(knee, hip))
-  s = _unit(_sub(ankle, knee)) if ok else t
+  t = _direction(hip, knee)
+  s = _direction(knee, ankle) if ok else t
   r_th = _limb_frame(t, s, -1.0, b)
-  kn = math.atan2(-_dot(s, r_th[0]), -_dot(s, r_th[2]))
+  (xx, xy, xz), _, (zx, zy, zz) = r_th
+  kn = math.atan2(-(s[0] * xx + s[1] * xy + s[2] * xz),
+                  -(s[0] * zx + s[1] * zy + s[2] * zz))
   # The foot's x in the shank frame r_th Ry(kn).
-  fx, fz = _dot(r_th[0], x_f), _dot(r_th[2], x_f)
+  fx = xx * x_f[0] + xy * x_f[1] + xz * x_f[2]
+  fz = zx * x_f[0] + zy * x_f[1] + zz * x_f[2]
   c, sn = math.cos(kn), math.sin(kn)
   ank = math.atan2(sn * fx + c * fz, c * fx - sn * fz)
   return r_th, kn, ank, knee, ankle, ok
@@ -470,8 +498,8 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
       bow = (0.0, math.sin(elbow_out) * sgn, -math.cos(elbow_out))
       elbow, ok = _two_link(shoulder, grip, upper_arm, l2, bow)
       reachable &= ok
-      u = _unit(_sub(elbow, shoulder))
-      f = _unit(_sub(grip, elbow)) if ok else u
+      u = _direction(shoulder, elbow)
+      f = _direction(elbow, grip) if ok else u
       r_ua = _limb_frame(u, f, 1.0, r_torso[0])
       e = math.atan2(_dot(f, r_ua[0]), -_dot(f, r_ua[2]))
       q = _relative_joints(r_torso, r_ua, arm_signs)
