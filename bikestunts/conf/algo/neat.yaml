@@ -1,0 +1,10 @@
+# NEAT (paper §5.2.3): topology and weights evolve together.
+# Instantiate partially; the app supplies num_inputs, num_outputs and seed:
+#   hydra.utils.instantiate(cfg.algo)(num_inputs=..., num_outputs=..., seed=...)
+_target_: bikestunts.framework.search.neat_search
+_partial_: true
+pop_size: 90
+generations: 50
+survival_threshold: 0.2
+structural_mutation: true
+patience: null

@@ -1,0 +1,11 @@
+# NEAT with a fixed topology: weights/biases only (no node or connection
+# mutations).
+# Instantiate partially; the app supplies num_inputs, num_outputs and seed:
+#   hydra.utils.instantiate(cfg.algo)(num_inputs=..., num_outputs=..., seed=...)
+_target_: bikestunts.framework.search.neat_search
+_partial_: true
+pop_size: 90
+generations: 50
+survival_threshold: 0.2
+structural_mutation: false
+patience: null

@@ -1,0 +1,407 @@
+"""Ask/tell search algorithms: NEAT (neat-python) and CMA-ES (pycma).
+
+Both MAXIMIZE. One generation is
+
+  candidates = search.ask()
+  values = evaluator.map(objective, candidates, search.generation_seed)
+  stats = search.tell(values)
+
+`generation_seed` is derived from the run seed and the generation index
+only, so every candidate of a generation sees the same initial states and a
+resumed run sees the same seeds as an uninterrupted one.
+
+Each algorithm owns its random state: neat-python draws from Python's global
+`random`, so NeatSearch swaps its own state in around every call into neat
+and the caller's state back afterwards; pycma is given a private numpy
+RandomState. Objectives run in this process (SerialEvaluator) may therefore
+use the global generators without changing the search, and `state_dict()`
+captures everything needed to continue exactly.
+"""
+
+import copy
+import dataclasses
+import pickle
+import random
+import typing
+
+import numpy as np
+
+STATE_VERSION = 1
+
+
+def generation_seed(seed, generation):
+  """Seed shared by all candidates of `generation` of a run seeded `seed`."""
+  sequence = np.random.SeedSequence(entropy=int(seed),
+                                    spawn_key=(int(generation),))
+  return int(sequence.generate_state(1, dtype=np.uint32)[0])
+
+
+@dataclasses.dataclass
+class GenerationStats:
+  """Summary of one told generation (values are fitnesses, higher is better).
+
+  `species`, `best_hidden_nodes` and `best_enabled_connections` describe the
+  generation's best NEAT genome and are None for CMA.
+  """
+  generation: int
+  best: float
+  mean: float
+  median: float
+  std: float
+  min: float
+  max: float
+  best_ever: float
+  best_ever_candidate: typing.Any = dataclasses.field(repr=False,
+                                                      default=None)
+  improved: bool = False
+  species: typing.Optional[int] = None
+  best_hidden_nodes: typing.Optional[int] = None
+  best_enabled_connections: typing.Optional[int] = None
+
+  def scalars(self):
+    """Numeric fields only (for TensorBoard / JSON logs)."""
+    out = dataclasses.asdict(self)
+    out.pop('best_ever_candidate')
+    return {k: v for k, v in out.items() if v is not None}
+
+
+class Search:
+  """Base class: generation bookkeeping, best-ever tracking and patience.
+
+  Args:
+    seed: run seed.
+    generations: generation limit.
+    patience: stop after this many told generations without improvement of
+      the best-ever value; None disables.
+  """
+
+  def __init__(self, seed, generations=50, patience=None):
+    self.seed = int(seed)
+    self.generations = int(generations)
+    self.patience = None if patience is None else int(patience)
+    self.generation = 0
+    self.best_value = -np.inf
+    self.best_candidate = None
+    self.since_improvement = 0
+    self.history = []
+    self._asked = None
+
+  @property
+  def best(self):
+    """(best candidate ever, its value); (None, -inf) before any tell."""
+    return self.best_candidate, self.best_value
+
+  @property
+  def generation_seed(self):
+    """Seed for evaluating the current (asked) generation."""
+    return generation_seed(self.seed, self.generation)
+
+  @property
+  def done(self):
+    return self.done_reason is not None
+
+  @property
+  def done_reason(self):
+    """Why the search stopped ('generations', 'patience', ...) or None."""
+    if self.generation >= self.generations:
+      return 'generations'
+    if self.patience is not None and self.since_improvement >= self.patience:
+      return 'patience'
+    return None
+
+  def ask(self):
+    """Candidates of the current generation (same list until `tell`)."""
+    if self._asked is None:
+      self._asked = self._ask()
+    return self._asked
+
+  def tell(self, values):
+    """Records the values of the asked candidates and advances a generation.
+
+    Args:
+      values: finite floats (to maximize), in the order of `ask()`.
+
+    Returns:
+      GenerationStats of the told generation.
+    """
+    candidates = self.ask()
+    values = np.asarray(values, dtype=float)
+    if values.shape != (len(candidates),):
+      raise ValueError(f'expected {len(candidates)} values, got shape '
+                       f'{values.shape}')
+    if not np.all(np.isfinite(values)):
+      raise ValueError('non-finite values; map failures to a finite '
+                       'failed_value (the evaluators do)')
+    index = int(np.argmax(values))  # First of equals: deterministic.
+    improved = bool(values[index] > self.best_value)
+    if improved:
+      self.best_value = float(values[index])
+      self.best_candidate = copy.deepcopy(candidates[index])
+      self.since_improvement = 0
+    else:
+      self.since_improvement += 1
+    extra = self._tell(candidates, values, index)
+    stats = GenerationStats(
+        generation=self.generation, best=float(values[index]),
+        mean=float(values.mean()), median=float(np.median(values)),
+        std=float(values.std()), min=float(values.min()),
+        max=float(values.max()), best_ever=self.best_value,
+        best_ever_candidate=self.best_candidate, improved=improved, **extra)
+    self.history.append(stats.scalars())
+    self.generation += 1
+    self._asked = None
+    return stats
+
+  def _ask(self):
+    raise NotImplementedError
+
+  def _tell(self, candidates, values, best_index):
+    """Advances the library; returns extra GenerationStats fields."""
+    raise NotImplementedError
+
+  def state_dict(self):
+    """Everything needed to continue exactly (picklable)."""
+    return {
+        'version': STATE_VERSION, 'algorithm': type(self).__name__,
+        'seed': self.seed, 'generation': self.generation,
+        'best_value': self.best_value,
+        'best_candidate': pickle.dumps(self.best_candidate),
+        'since_improvement': self.since_improvement,
+        'history': list(self.history), 'asked': pickle.dumps(self._asked),
+        'algo': self._algo_state(),
+    }
+
+  def load_state_dict(self, state):
+    """Restores `state_dict()`; generations/patience stay as constructed."""
+    if state['algorithm'] != type(self).__name__:
+      raise ValueError(f"state is for {state['algorithm']}, not "
+                       f'{type(self).__name__}')
+    if state['seed'] != self.seed:
+      raise ValueError(f"state has seed {state['seed']}, search has "
+                       f'{self.seed}')
+    self.generation = state['generation']
+    self.best_value = state['best_value']
+    self.best_candidate = pickle.loads(state['best_candidate'])
+    self.since_improvement = state['since_improvement']
+    self.history = list(state['history'])
+    self._load_algo_state(state['algo'])
+    self._asked = pickle.loads(state['asked'])
+    self._relink_asked()
+
+  def _algo_state(self):
+    raise NotImplementedError
+
+  def _load_algo_state(self, state):
+    raise NotImplementedError
+
+  def _relink_asked(self):
+    """Hook: after loading, point a pending ask() at the restored objects."""
+
+
+class NeatCandidate(typing.NamedTuple):
+  """A NEAT candidate: the genome and the neat config to build its network."""
+  genome: typing.Any
+  config: typing.Any
+
+
+def _reporter():
+  import neat  # pylint: disable=import-outside-toplevel
+
+  class EvaluationReporter(neat.reporting.BaseReporter):
+    """Captures species count and the best genome after evaluation."""
+
+    def __init__(self):
+      self.species = None
+      self.best_genome = None
+
+    def post_evaluate(self, config, population, species, best_genome):
+      del config, population
+      self.species = len(species.species)
+      self.best_genome = best_genome
+
+  return EvaluationReporter()
+
+
+def topology(genome, config):
+  """(hidden node count, enabled connection count) of a neat genome."""
+  outputs = set(config.genome_config.output_keys)
+  hidden = sum(1 for k in genome.nodes if k not in outputs)
+  enabled = sum(1 for c in genome.connections.values() if c.enabled)
+  return hidden, enabled
+
+
+class NeatSearch(Search):
+  """NEAT through neat-python's own `Population`, one generation per tell.
+
+  `ask()` hands out the genomes of `population.population` (sorted by key);
+  `tell(values)` calls `population.run(assign, 1)` where `assign` only
+  writes the told values into those genomes, so neat's own evaluation
+  bookkeeping, reporters, reproduction and speciation run unchanged and the
+  next ask() returns the offspring.
+
+  Args:
+    neat_config: neat.Config (e.g. from policies.neat.make_neat_config).
+      Its fitness termination is disabled on a shallow copy: a reached
+      threshold would make Population.run return before reproducing.
+    seed: run seed (also seeds neat's draws, isolated from global random).
+    generations: generation limit.
+    patience: see Search.
+    reporters: extra neat reporters (plug-ins) to add to the population.
+  """
+
+  def __init__(self, neat_config, seed, generations=50, patience=None,
+               reporters=()):
+    super().__init__(seed, generations, patience)
+    import neat  # pylint: disable=import-outside-toplevel
+    config = copy.copy(neat_config)
+    config.no_fitness_termination = True
+    self._rng_state = random.Random(self.seed).getstate()
+    self._evaluation = _reporter()
+    self._extra_reporters = list(reporters)
+    # Population(seed=...) reseeds global random; _with_rng confines it.
+    self.population = self._with_rng(
+        lambda: neat.Population(config, seed=self.seed))
+    self._add_reporters()
+
+  @property
+  def config(self):
+    return self.population.config
+
+  def _add_reporters(self):
+    self.population.add_reporter(self._evaluation)
+    for reporter in self._extra_reporters:
+      self.population.add_reporter(reporter)
+
+  def _with_rng(self, fn, *args):
+    """Calls fn with Python's global random set to this search's state."""
+    outside = random.getstate()
+    random.setstate(self._rng_state)
+    try:
+      return fn(*args)
+    finally:
+      self._rng_state = random.getstate()
+      random.setstate(outside)
+
+  def _ask(self):
+    population = self.population.population
+    return [NeatCandidate(population[k], self.config)
+            for k in sorted(population)]
+
+  def _tell(self, candidates, values, best_index):
+    fitness = {c.genome.key: float(v) for c, v in zip(candidates, values)}
+
+    def assign(genomes, config):
+      del config
+      if sorted(fitness) != sorted(k for k, _ in genomes):
+        raise RuntimeError('population changed between ask() and tell()')
+      for key, genome in genomes:
+        genome.fitness = fitness[key]
+
+    best_genome = candidates[best_index].genome
+    hidden, enabled = topology(best_genome, self.config)
+    self._with_rng(self.population.run, assign, 1)
+    return {'species': self._evaluation.species, 'best_hidden_nodes': hidden,
+            'best_enabled_connections': enabled}
+
+  def _algo_state(self):
+    # The population is pickled without reporters (they may hold writers);
+    # one ReporterSet is shared by population, species, reproduction and
+    # stagnation, so emptying it detaches them all.
+    reporter_set = self.population.reporters
+    kept = reporter_set.reporters
+    reporter_set.reporters = []
+    try:
+      population = pickle.dumps(self.population)
+    finally:
+      reporter_set.reporters = kept
+    return {'population': population, 'random': self._rng_state}
+
+  def _load_algo_state(self, state):
+    self.population = pickle.loads(state['population'])
+    # neat keeps the innovation tracker on the genome config too.
+    self.config.genome_config.innovation_tracker = (
+        self.population.reproduction.innovation_tracker)
+    self._rng_state = state['random']
+    self._add_reporters()
+
+  def _relink_asked(self):
+    if self._asked is not None:
+      self._asked = self._ask()
+
+
+class CmaSearch(Search):
+  """CMA-ES through pycma's ask/tell interface (values are maximized).
+
+  pycma's `seed` option only seeds numpy's GLOBAL generator, and pickling an
+  optimizer whose `randn` is the global `np.random.randn` silently snapshots
+  a copy of that generator, so a resumed run would diverge. Instead pycma
+  gets its own `np.random.RandomState` (seeded from the run seed) as its
+  `randn` option; it is pickled with the optimizer, is untouched by other
+  code, and pycma makes no other random draws in ask/tell.
+
+  Args:
+    x0: initial mean (1-D array).
+    sigma0: initial step size.
+    seed: run seed.
+    popsize: candidates per generation.
+    generations: generation limit.
+    patience: see Search.
+    bounds: None or [lower, upper] (scalars or per-coordinate lists).
+    options: extra pycma options.
+    cma_stop: also stop on pycma's own termination criteria (tolfun,
+      tolx, ...). Off by default: with noisy episode returns and clipped
+      failures, a flat generation would end the run early.
+  """
+
+  def __init__(self, x0, sigma0, seed, popsize=90, generations=50,
+               patience=None, bounds=None, options=None, cma_stop=False):
+    super().__init__(seed, generations, patience)
+    self.cma_stop = bool(cma_stop)
+    import cma  # pylint: disable=import-outside-toplevel
+    self.random_state = np.random.RandomState(
+        np.random.SeedSequence(self.seed).generate_state(4))
+    opts = {'randn': self.random_state.randn,
+            'seed': np.nan,  # Do not (re)seed the global generator.
+            'popsize': int(popsize), 'verbose': -9, 'verb_log': 0,
+            'verb_disp': 0, 'maxiter': np.inf}
+    if bounds is not None:
+      opts['bounds'] = list(bounds)
+    opts.update(options or {})
+    self.es = cma.CMAEvolutionStrategy(np.asarray(x0, dtype=float),
+                                       float(sigma0), opts)
+
+  @property
+  def done_reason(self):
+    reason = super().done_reason
+    if reason is None and self.cma_stop and self.es.stop():
+      reason = 'cma:' + ','.join(sorted(self.es.stop()))
+    return reason
+
+  def _ask(self):
+    return [np.array(x, dtype=float) for x in self.es.ask()]
+
+  def _tell(self, candidates, values, best_index):
+    self.es.tell(candidates, list(-values))
+    return {}
+
+  def _algo_state(self):
+    # One pickle keeps es.opts['randn'] and the sampler bound to one
+    # RandomState.
+    return {'es': pickle.dumps(self.es)}
+
+  def _load_algo_state(self, state):
+    self.es = pickle.loads(state['es'])
+    self.random_state = self.es.opts['randn'].__self__
+
+
+def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
+                survival_threshold=0.2, structural_mutation=True,
+                patience=None, reporters=()):
+  """Builds a NeatSearch from algo/neat*.yaml fields (Hydra `_partial_`)."""
+  from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
+  config = neat_policy.make_neat_config(
+      num_inputs, num_outputs, pop_size=pop_size,
+      survival_threshold=survival_threshold,
+      structural_mutation=structural_mutation)
+  return NeatSearch(config, seed, generations=generations, patience=patience,
+                    reporters=reporters)

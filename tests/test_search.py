@@ -1,0 +1,447 @@
+"""Search layer: NEAT/CMA ask-tell, evaluator back-ends, checkpoints."""
+
+import logging
+import math
+import os
+import random
+import sys
+
+import hydra
+import neat
+import numpy as np
+import omegaconf
+import pytest
+
+from bikestunts.framework import checkpoint
+from bikestunts.framework import evaluators
+from bikestunts.framework import search
+
+CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
+
+_MINIMAL_NEAT = """\
+[NEAT]
+fitness_criterion     = max
+fitness_threshold     = 1e30
+no_fitness_termination = True
+pop_size              = {pop_size}
+reset_on_extinction   = True
+
+[DefaultGenome]
+num_inputs            = 2
+num_outputs           = 1
+num_hidden            = 0
+feed_forward          = True
+initial_connection    = full_direct
+compatibility_disjoint_coefficient = 1.0
+compatibility_weight_coefficient   = 0.5
+conn_add_prob         = {add}
+conn_delete_prob      = 0.0
+node_add_prob         = {add}
+node_delete_prob      = 0.0
+activation_default    = sigmoid
+activation_options    = sigmoid
+activation_mutate_rate = 0.0
+aggregation_default   = sum
+aggregation_options   = sum
+aggregation_mutate_rate = 0.0
+bias_init_mean        = 0.0
+bias_init_stdev       = 1.0
+bias_max_value        = 30.0
+bias_min_value        = -30.0
+bias_mutate_power     = 0.5
+bias_mutate_rate      = 0.7
+bias_replace_rate     = 0.1
+response_init_mean    = 1.0
+response_init_stdev   = 0.0
+response_max_value    = 1.0
+response_min_value    = 1.0
+response_mutate_power = 0.0
+response_mutate_rate  = 0.0
+response_replace_rate = 0.0
+weight_init_mean      = 0.0
+weight_init_stdev     = 1.0
+weight_max_value      = 30
+weight_min_value      = -30
+weight_mutate_power   = 0.5
+weight_mutate_rate    = 0.8
+weight_replace_rate   = 0.1
+enabled_default       = True
+enabled_mutate_rate   = 0.0
+
+[DefaultSpeciesSet]
+compatibility_threshold = 3.0
+
+[DefaultStagnation]
+species_fitness_func  = max
+max_stagnation        = 15
+species_elitism       = 1
+
+[DefaultReproduction]
+elitism               = 1
+survival_threshold    = 0.2
+min_species_size      = 2
+"""
+
+
+def neat_config(structural_mutation=True, pop_size=20):
+  """make_neat_config(2, 1) if available, else an equivalent minimal one."""
+  try:
+    from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
+  except ImportError:
+    neat_policy = None
+  if neat_policy is not None and hasattr(neat_policy, 'make_neat_config'):
+    return neat_policy.make_neat_config(
+        2, 1, pop_size=pop_size, structural_mutation=structural_mutation)
+  path = os.path.join(os.environ.get('TMPDIR', '/tmp'),
+                      f'bikestunts-test-neat-{os.getpid()}.ini')
+  with open(path, 'w') as f:
+    f.write(_MINIMAL_NEAT.format(pop_size=pop_size,
+                                 add=0.2 if structural_mutation else 0.0))
+  try:
+    return neat.Config(neat.DefaultGenome, neat.DefaultReproduction,
+                       neat.DefaultSpeciesSet, neat.DefaultStagnation, path)
+  finally:
+    os.remove(path)
+
+
+# Toy objectives (module level so worker processes can unpickle them).
+
+_AND = [((0.0, 0.0), 0.0), ((0.0, 1.0), 0.0), ((1.0, 0.0), 0.0),
+        ((1.0, 1.0), 1.0)]
+
+
+def and_fitness(candidate, generation_seed):
+  """4 - squared error of a NEAT network on AND (max 4)."""
+  del generation_seed
+  genome, config = candidate
+  net = neat.nn.FeedForwardNetwork.create(genome, config)
+  return 4.0 - sum((net.activate(x)[0] - y)**2 for x, y in _AND)
+
+
+def noisy_and_fitness(candidate, generation_seed):
+  """AND fitness plus noise drawn from the generation seed and genome key,
+  and global-RNG use that must not disturb the search."""
+  random.random()
+  np.random.rand()
+  rng = np.random.default_rng([generation_seed, candidate.genome.key])
+  return and_fitness(candidate, generation_seed) + 0.1 * rng.normal()
+
+
+def quadratic(x, generation_seed):
+  """-|x - 1|^2 (max 0 at x = 1)."""
+  del generation_seed
+  return -float(np.sum((np.asarray(x) - 1.0)**2))
+
+
+def noisy_quadratic(x, generation_seed):
+  rng = np.random.default_rng(generation_seed)
+  return quadratic(x, generation_seed) + 0.01 * rng.normal()
+
+
+def flaky(candidate, generation_seed):
+  """nan for c % 3 == 0, raises for c % 3 == 1, else c."""
+  del generation_seed
+  if candidate % 3 == 0:
+    return float('nan')
+  if candidate % 3 == 1:
+    raise ZeroDivisionError('boom')
+  return float(candidate)
+
+
+def constant(candidate, generation_seed):
+  del candidate, generation_seed
+  return 1.0
+
+
+def run(s, objective, evaluator, generations=None):
+  """Runs until done (or `generations` more tells); returns the stats."""
+  stats = []
+  while not s.done and (generations is None or len(stats) < generations):
+    values = evaluator.map(objective, s.ask(), s.generation_seed)
+    stats.append(s.tell(values))
+  return stats
+
+
+def scalars(stats):
+  return [st.scalars() for st in stats]
+
+
+def test_generation_seed_deterministic_and_distinct():
+  seeds = [search.generation_seed(7, g) for g in range(20)]
+  assert seeds == [search.generation_seed(7, g) for g in range(20)]
+  assert len(set(seeds)) == 20
+  assert seeds != [search.generation_seed(8, g) for g in range(20)]
+
+
+def test_cma_maximizes_quadratic():
+  s = search.CmaSearch(np.zeros(4), 0.5, seed=0, popsize=12, generations=60)
+  stats = run(s, quadratic, evaluators.SerialEvaluator())
+  candidate, value = s.best
+  assert value > -1e-4 and np.allclose(candidate, 1.0, atol=1e-2)
+  assert stats[-1].best_ever == value
+  assert stats[0].species is None
+
+
+def test_cma_bounds_respected():
+  s = search.CmaSearch(np.zeros(3), 0.5, seed=1, popsize=10, generations=20,
+                       bounds=[-0.5, 0.5])
+  run(s, quadratic, evaluators.SerialEvaluator())
+  assert np.all(np.abs(s.best[0]) <= 0.5 + 1e-12)
+  assert np.allclose(s.best[0], 0.5, atol=0.05)
+
+
+def test_neat_learns_and():
+  s = search.NeatSearch(neat_config(pop_size=30), seed=0, generations=40)
+  stats = run(s, and_fitness, evaluators.SerialEvaluator())
+  genome, value = s.best
+  assert value > 3.7, [st.best for st in stats]
+  # best is a snapshot: re-evaluating the stored genome gives its value.
+  assert and_fitness(genome, 0) == pytest.approx(value)
+  assert all(st.species >= 1 for st in stats)
+  assert stats[-1].best_enabled_connections >= 1
+
+
+def test_neat_ask_is_the_told_population():
+  s = search.NeatSearch(neat_config(), seed=0, generations=3)
+  for _ in range(3):
+    candidates = s.ask()
+    assert s.ask() is candidates
+    assert sorted(c.genome.key for c in candidates) == sorted(
+        s.population.population)
+    values = [float(i) for i in range(len(candidates))]
+    s.tell(values)
+    for c, v in zip(candidates, values):
+      assert c.genome.fitness == v
+
+
+def test_neat_fixed_topology_never_changes():
+  s = search.NeatSearch(neat_config(structural_mutation=False), seed=0,
+                        generations=8)
+  initial = s.ask()[0].genome
+  nodes, connections = set(initial.nodes), set(initial.connections)
+  evaluator = evaluators.SerialEvaluator()
+  while not s.done:
+    candidates = s.ask()
+    for c in candidates:
+      assert set(c.genome.nodes) == nodes
+      assert set(c.genome.connections) == connections
+    stats = s.tell(evaluator.map(and_fitness, candidates, s.generation_seed))
+    assert stats.best_hidden_nodes == 0
+
+
+def test_neat_structural_mutation_grows():
+  s = search.NeatSearch(neat_config(structural_mutation=True), seed=0,
+                        generations=15)
+  run(s, and_fitness, evaluators.SerialEvaluator())
+  sizes = [len(c.genome.nodes) + len(c.genome.connections) for c in s.ask()]
+  assert max(sizes) > 3
+
+
+def test_backends_and_worker_counts_identical():
+  results = []
+  backends = [evaluators.SerialEvaluator(),
+              evaluators.ProcessEvaluator(workers=2),
+              evaluators.ProcessEvaluator(workers=1)]
+  try:
+    for evaluator in backends:
+      neat_run = run(search.NeatSearch(neat_config(), seed=5, generations=3),
+                     noisy_and_fitness, evaluator)
+      cma_run = run(search.CmaSearch(np.zeros(3), 0.3, seed=5, popsize=8,
+                                     generations=3),
+                    noisy_quadratic, evaluator)
+      results.append((scalars(neat_run), scalars(cma_run)))
+  finally:
+    for evaluator in backends:
+      evaluator.close()
+  assert results[0] == results[1] == results[2]
+  assert results[0][0][0]['best'] != results[0][0][1]['best']
+
+
+@pytest.mark.parametrize('algorithm', ['neat', 'cma'])
+def test_resume_matches_uninterrupted(tmp_path, algorithm):
+  if algorithm == 'neat':
+    make = lambda: search.NeatSearch(neat_config(), seed=11, generations=4)
+    objective = noisy_and_fitness
+  else:
+    make = lambda: search.CmaSearch(np.zeros(3), 0.3, seed=11, popsize=8,
+                                    generations=4)
+    objective = noisy_quadratic
+  full = make()
+  full_stats = run(full, objective, evaluators.SerialEvaluator())
+
+  first = make()
+  evaluator = evaluators.SerialEvaluator()
+  run(first, objective, evaluator, generations=2)
+  path = tmp_path / 'ckpt.pkl'
+  checkpoint.save(path, checkpoint.make_state(first, evaluator, note='app'))
+  # Disturb the global generators between the two halves.
+  random.seed(123)
+  np.random.seed(123)
+
+  resumed = make()
+  resumed_evaluator = evaluators.SerialEvaluator()
+  state = checkpoint.restore(checkpoint.load(path), resumed, resumed_evaluator)
+  assert state['note'] == 'app' and state['generation'] == 2
+  assert resumed.generation == 2
+  assert resumed_evaluator.evaluations == evaluator.evaluations
+  rest = run(resumed, objective, resumed_evaluator)
+  assert len(rest) == 2 and resumed.done
+  assert resumed.history == full.history
+  assert scalars(rest) == scalars(full_stats[2:])
+  assert resumed.best[1] == full.best[1]
+  if algorithm == 'neat':
+    a, b = resumed.best[0].genome, full.best[0].genome
+    assert a.key == b.key
+    assert {k: c.weight for k, c in a.connections.items()} == {
+        k: c.weight for k, c in b.connections.items()}
+    assert [c.genome.key for c in resumed.ask()] == [
+        c.genome.key for c in full.ask()]
+  else:
+    np.testing.assert_array_equal(resumed.best[0], full.best[0])
+    np.testing.assert_array_equal(resumed.ask(), full.ask())
+
+
+def test_resume_with_pending_ask():
+  """A state saved between ask() and tell() hands out the same candidates."""
+  s = search.NeatSearch(neat_config(), seed=2, generations=3)
+  run(s, and_fitness, evaluators.SerialEvaluator(), generations=1)
+  asked = [c.genome.key for c in s.ask()]
+  other = search.NeatSearch(neat_config(), seed=2, generations=3)
+  other.load_state_dict(s.state_dict())
+  assert [c.genome.key for c in other.ask()] == asked
+  assert other.ask()[0].genome is other.population.population[asked[0]]
+
+
+def test_load_rejects_other_seed_or_algorithm():
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=1, popsize=4)
+  with pytest.raises(ValueError, match='seed'):
+    search.CmaSearch(np.zeros(2), 0.3, seed=2, popsize=4).load_state_dict(
+        s.state_dict())
+  with pytest.raises(ValueError, match='CmaSearch'):
+    search.NeatSearch(neat_config(), seed=1).load_state_dict(s.state_dict())
+
+
+@pytest.mark.parametrize('algorithm', ['neat', 'cma'])
+def test_patience_stops_early(algorithm):
+  if algorithm == 'neat':
+    s = search.NeatSearch(neat_config(), seed=0, generations=50, patience=3)
+  else:
+    s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6,
+                         generations=50, patience=3)
+  stats = run(s, constant, evaluators.SerialEvaluator())
+  assert s.done_reason == 'patience'
+  assert len(stats) == 4  # Gen 0 improves on -inf, then 3 without.
+  assert [st.improved for st in stats] == [True, False, False, False]
+
+
+def test_generation_limit():
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6, generations=5)
+  assert len(run(s, quadratic, evaluators.SerialEvaluator())) == 5
+  assert s.done_reason == 'generations'
+
+
+@pytest.mark.parametrize('backend', ['serial', 'process'])
+def test_failures_counted_not_fatal(backend, caplog):
+  if backend == 'serial':
+    evaluator = evaluators.SerialEvaluator(failed_value=-5.0)
+  else:
+    evaluator = evaluators.ProcessEvaluator(workers=2, failed_value=-5.0)
+  with evaluator, caplog.at_level(logging.WARNING):
+    values = evaluator.map(flaky, list(range(7)), 0)
+    assert values == [-5.0, -5.0, 2.0, -5.0, -5.0, 5.0, -5.0]
+    assert evaluator.failures == evaluator.last_failures == 5
+    evaluator.map(flaky, [2, 3], 1)
+    assert evaluator.last_failures == 1 and evaluator.failures == 6
+  tracebacks = [r for r in caplog.records if 'ZeroDivisionError' in r.message]
+  assert len(tracebacks) == 1  # Same traceback logged once.
+  restored = evaluators.SerialEvaluator()
+  restored.load_state_dict(evaluator.state_dict())
+  assert restored.failures == 6
+
+
+def test_search_survives_failing_objective():
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6, generations=3)
+  evaluator = evaluators.SerialEvaluator(failed_value=-1e9)
+  stats = run(s, nan_half, evaluator)
+  assert len(stats) == 3 and evaluator.failures > 0
+  assert all(math.isfinite(st.min) for st in stats)
+  with pytest.raises(ValueError, match='non-finite'):
+    s2 = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6)
+    s2.ask()
+    s2.tell([float('nan')] * 6)
+
+
+def nan_half(x, generation_seed):
+  del generation_seed
+  if x[0] > 0:
+    return float('nan')
+  if x[1] > 0:
+    raise RuntimeError('diverged')
+  return quadratic(x, 0)
+
+
+def test_ray_missing_gives_clear_error(monkeypatch):
+  monkeypatch.setitem(sys.modules, 'ray', None)  # import ray -> ImportError
+  with pytest.raises(ImportError, match=r'pip install bikestunts\[ray\]'):
+    evaluators.RayEvaluator()
+
+
+def test_chunking_is_contiguous_and_complete():
+  items = list(range(23))
+  for n in (1, 2, 5, 8, 40):
+    chunks = evaluators.chunk(items, n)
+    assert [i for c in chunks for i in c] == items
+    assert len(chunks) == min(n, 23)
+    assert max(map(len, chunks)) - min(map(len, chunks)) <= 1
+
+
+def test_checkpoint_save_is_atomic(tmp_path):
+  path = tmp_path / 'sub' / 'ckpt.pkl'
+  checkpoint.save(path, {'a': 1})
+  checkpoint.save(path, {'a': 2})
+  assert checkpoint.load(path) == {'a': 2}
+  assert os.listdir(path.parent) == ['ckpt.pkl']
+
+  class Unpicklable:
+    def __reduce__(self):
+      raise TypeError('no')
+  with pytest.raises(TypeError):
+    checkpoint.save(path, {'a': Unpicklable()})
+  assert checkpoint.load(path) == {'a': 2}
+  assert os.listdir(path.parent) == ['ckpt.pkl']
+
+
+def _compose(group, name, overrides=()):
+  cfg = omegaconf.OmegaConf.load(os.path.join(CONF, group, name + '.yaml'))
+  return omegaconf.OmegaConf.merge(cfg, omegaconf.OmegaConf.from_dotlist(
+      list(overrides)))
+
+
+def test_configs_instantiate():
+  for name in ('neat', 'neat_fixed'):
+    cfg = _compose('algo', name)
+    assert cfg.pop_size == 90 and cfg.generations == 50
+    assert cfg.survival_threshold == 0.2 and cfg.patience is None
+    assert cfg.structural_mutation == (name == 'neat')
+  cma_cfg = _compose('algo', 'cma')
+  assert cma_cfg.popsize == 90 and cma_cfg.generations == 50
+  s = hydra.utils.instantiate(_compose('algo', 'cma', ['popsize=6']))(
+      x0=np.zeros(2), seed=0)
+  assert isinstance(s, search.CmaSearch) and len(s.ask()) == 6
+  pytest.importorskip('bikestunts.policies.neat')
+  s = hydra.utils.instantiate(_compose('algo', 'neat_fixed', ['pop_size=10']))(
+      num_inputs=2, num_outputs=1, seed=0)
+  assert isinstance(s, search.NeatSearch) and len(s.ask()) == 10
+  assert s.config.genome_config.node_add_prob == 0.0
+  assert isinstance(hydra.utils.instantiate(_compose('evaluator', 'serial')),
+                    evaluators.SerialEvaluator)
+  with hydra.utils.instantiate(_compose('evaluator', 'process')) as e:
+    assert e.workers == evaluators.default_workers()
+  assert _compose('evaluator', 'ray').address is None
+
+
+def test_cma_own_stop_criteria_opt_in():
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6, generations=50,
+                       cma_stop=True)
+  stats = run(s, constant, evaluators.SerialEvaluator())
+  assert s.done_reason.startswith('cma:') and len(stats) < 50
