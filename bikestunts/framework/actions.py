@@ -1,0 +1,182 @@
+"""The 14 actions of Table 2 (Tan et al. 2014), by readable name.
+
+A policy outputs normalized actions in [-1, 1]; each action maps its value
+linearly onto its physical range and updates the rider's `Targets`, the
+command that persists from one control step to the next. Rate actions
+(θ̇, v̇, ẋ ...) integrate a target over the control period; target actions
+(x̃, φ̃ ...) set it. Pelvis and torso targets are offsets from the default
+riding pose in the bicycle frame.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Callable, Dict, Optional, Sequence
+
+import numpy as np
+
+from bikestunts.framework import rider_control
+
+# Bounds of the integrated targets.
+HANDLEBAR_LIMIT = 1.0    # rad
+WHEEL_SPEED_LIMIT = (0.0, 12.0)  # m/s
+PELVIS_LIMIT = 0.2       # m
+TORSO_LIMIT = 0.7        # rad
+
+
+@dataclasses.dataclass
+class Targets:
+  """The rider's command as built up by the actions (persists per episode)."""
+  handlebar: float = 0.0
+  wheel_speed: Optional[float] = None
+  front_brake: float = 0.0
+  rear_brake: float = 0.0
+  pelvis: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
+  torso: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
+  seated: Optional[bool] = None
+
+  def command(self) -> rider_control.Command:
+    return rider_control.Command(
+        handlebar=self.handlebar, wheel_speed=self.wheel_speed,
+        front_brake=self.front_brake, rear_brake=self.rear_brake,
+        pelvis=tuple(self.pelvis), torso=tuple(self.torso),
+        seated=self.seated)
+
+
+@dataclasses.dataclass(frozen=True)
+class Action:
+  """An action: name, the paper's symbol, physical range and its effect.
+
+  Attributes:
+    name: Readable name used in task configs.
+    symbol: The paper's symbol.
+    description: What it does.
+    unit: Unit of the physical value.
+    low: Physical value at normalized -1.
+    high: Physical value at normalized +1 (None: the bike's front brake limit).
+    apply: (targets, physical value, dt) -> None.
+    needs: What the cycle must have: 'steer', 'rear_drive', 'front_drive',
+      'front_brake', or None.
+  """
+  name: str
+  symbol: str
+  description: str
+  unit: str
+  low: float
+  high: Optional[float]
+  apply: Callable[[Targets, float, float], None]
+  needs: Optional[str] = None
+
+
+def _steer_rate(t: Targets, v: float, dt: float) -> None:
+  t.handlebar = float(np.clip(t.handlebar + v * dt, -HANDLEBAR_LIMIT,
+                              HANDLEBAR_LIMIT))
+
+
+def _accelerate(t: Targets, v: float, dt: float) -> None:
+  t.wheel_speed = float(np.clip((t.wheel_speed or 0.0) + v * dt,
+                                *WHEEL_SPEED_LIMIT))
+
+
+def _front_brake(t: Targets, v: float, dt: float) -> None:
+  del dt
+  t.front_brake = v
+
+
+def _pelvis_rate(axis):
+  def apply(t: Targets, v: float, dt: float) -> None:
+    t.pelvis[axis] = np.clip(t.pelvis[axis] + v * dt, -PELVIS_LIMIT,
+                             PELVIS_LIMIT)
+  return apply
+
+
+def _torso_rate(axis):
+  def apply(t: Targets, v: float, dt: float) -> None:
+    t.torso[axis] = np.clip(t.torso[axis] + v * dt, -TORSO_LIMIT, TORSO_LIMIT)
+  return apply
+
+
+def _pelvis_target(axis):
+  def apply(t: Targets, v: float, dt: float) -> None:
+    del dt
+    t.pelvis[axis] = v
+  return apply
+
+
+def _torso_target(axis):
+  def apply(t: Targets, v: float, dt: float) -> None:
+    del dt
+    t.torso[axis] = v
+  return apply
+
+
+_ACTIONS = [
+    Action('steer_rate', 'θ̇', 'steering: turns the handlebar target',
+           'rad/s', -3.0, 3.0, _steer_rate, needs='steer'),
+    Action('rear_accel', 'v̇_r', 'accelerating or braking the rear wheel '
+           '(changes the pedalling speed target)', 'm/s²', -4.0, 4.0,
+           _accelerate, needs='rear_drive'),
+    Action('front_accel', 'v̇_f', 'accelerating or braking a front-driven '
+           'wheel (high wheeler)', 'm/s²', -4.0, 4.0, _accelerate,
+           needs='front_drive'),
+    Action('front_brake', 'τ_f', 'front brake torque', 'N m', 0.0, None,
+           _front_brake, needs='front_brake'),
+    Action('pelvis_forward_rate', 'ẋ (paper: ż)', 'pelvis motion forward',
+           'm/s', -1.0, 1.0, _pelvis_rate(0)),
+    Action('pelvis_left_rate', 'ẏ (paper: ẋ)', 'pelvis motion to the left',
+           'm/s', -1.0, 1.0, _pelvis_rate(1)),
+    Action('pelvis_up_rate', 'ż (paper: ẏ)', 'pelvis motion up', 'm/s',
+           -1.0, 1.0, _pelvis_rate(2)),
+    Action('torso_sagittal_rate', 'φ̇', 'torso motion in the sagittal plane',
+           'rad/s', -3.0, 3.0, _torso_rate(0)),
+    Action('torso_coronal_rate', 'ψ̇', 'torso motion in the coronal plane',
+           'rad/s', -3.0, 3.0, _torso_rate(1)),
+    Action('torso_transverse_rate', 'χ̇', 'torso motion in the transverse '
+           'plane', 'rad/s', -3.0, 3.0, _torso_rate(2)),
+    Action('pelvis_forward_target', 'x̃ (paper: z̃)', 'desired pelvis '
+           'position, forward', 'm', -0.15, 0.15, _pelvis_target(0)),
+    Action('pelvis_left_target', 'ỹ (paper: x̃)', 'desired pelvis position, '
+           'to the left', 'm', -0.15, 0.15, _pelvis_target(1)),
+    Action('pelvis_up_target', 'z̃ (paper: ỹ)', 'desired pelvis position, '
+           'up', 'm', -0.15, 0.15, _pelvis_target(2)),
+    Action('torso_sagittal_target', 'φ̃', 'desired torso orientation in the '
+           'sagittal plane (> 0 bent forward)', 'rad', -0.6, 0.6,
+           _torso_target(0)),
+]
+
+ACTIONS: Dict[str, Action] = {a.name: a for a in _ACTIONS}
+assert len(ACTIONS) == 14, 'Table 2 lists 14 actions'
+
+
+def lookup(names: Sequence[str], where: str = 'actions') -> list:
+  """Actions by name; raises ValueError naming unknown ones and valid names."""
+  unknown = [n for n in names if n not in ACTIONS]
+  if unknown:
+    raise ValueError(f'unknown action(s) {unknown} in {where}; valid '
+                     f'actions: {sorted(ACTIONS)}')
+  return [ACTIONS[n] for n in names]
+
+
+def check_bike(actions: Sequence[Action], bike, task: str) -> None:
+  """Raises ValueError if the cycle lacks what an action needs.
+
+  Args:
+    actions: The task's actions.
+    bike: The cycle's `BicycleSpec`.
+    task: Task name for the message.
+  """
+  has = {
+      'steer': not bike.is_unicycle,
+      'rear_drive': bike.drive.kind != 'none' and bike.drive.wheel == 'rear',
+      'front_drive': bike.drive.kind != 'none' and bike.drive.wheel == 'front',
+      'front_brake': (not bike.is_unicycle
+                      and bike.brake_torque.get('front', 0.0) > 0),
+  }
+  for action in actions:
+    if action.needs and not has[action.needs]:
+      available = [a.name for a in ACTIONS.values()
+                   if a.needs is None or has[a.needs]]
+      raise ValueError(
+          f'task {task!r}: action {action.name!r} needs a cycle with '
+          f'{action.needs.replace("_", " ")}, which bike {bike.name!r} '
+          f'lacks; actions this bike supports: {available}')

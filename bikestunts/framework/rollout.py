@@ -1,0 +1,103 @@
+"""The fast episode loop the search runs.
+
+It calls the task's own methods in the order `control.Environment.step`
+does (before_step, physics substeps, after_step, reward, termination) but
+skips dm_env's TimeStep and observation dictionaries.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Dict, Mapping, Optional, Sequence
+
+import numpy as np
+from dm_control.rl import control
+
+from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import scene as scene_lib
+from bikestunts.tasks import base as task_lib
+
+
+@dataclasses.dataclass
+class Episode:
+  """Outcome of one episode.
+
+  Attributes:
+    ret: The return (sum of rewards; the task's failed_return if diverged).
+    steps: Control steps taken.
+    fallen: Whether it ended because the cycle fell.
+    diverged: Whether the simulation went unstable (NaN or MuJoCo warning).
+    success: Whether the task's success criteria were met.
+    mean_abs: Episode mean |state| for the success criteria' states.
+  """
+  ret: float
+  steps: int
+  fallen: bool
+  diverged: bool
+  success: bool
+  mean_abs: Dict[str, float]
+
+
+def substeps(physics: physics_lib.BikePhysics, task: task_lib.BikeTask) -> int:
+  """Physics steps per control step."""
+  return max(1, int(round(task.spec.control_dt / physics.timestep())))
+
+
+def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
+                policy, seed: int) -> Episode:
+  """Runs one episode from the initial state drawn with `seed`.
+
+  Args:
+    task: The task.
+    physics: Its scene's physics.
+    policy: Anything with `act(t, obs) -> normalized actions` (and
+      optionally `reset()`).
+    seed: Seed of the initial state and command schedules.
+  """
+  task._random = np.random.RandomState(seed)  # pylint: disable=protected-access
+  task.initialize_episode(physics)
+  if hasattr(policy, 'reset'):
+    policy.reset()
+  n = substeps(physics, task)
+  total = 0.0
+  for _ in range(task.spec.horizon):
+    action = policy.act(task.context.time, task.observation_vector())
+    task.before_step(action, physics)
+    physics.step(n)
+    task.after_step(physics)
+    total += task.get_reward(physics)
+    if task.get_termination(physics) is not None:
+      break
+  if task.diverged:
+    total = task.spec.failed_return
+  return Episode(ret=float(total), steps=task.steps, fallen=task.fallen,
+                 diverged=task.diverged, success=task.succeeded(),
+                 mean_abs=task.mean_abs())
+
+
+def episode_seeds(generation_seed: int, count: int) -> list:
+  """The K initial-state seeds of one generation (shared by all candidates)."""
+  seq = np.random.SeedSequence(generation_seed)
+  return [int(s.generate_state(1)[0]) for s in seq.spawn(count)]
+
+
+def build(cfg: Mapping[str, Any], decorate: bool = False):
+  """(task, physics) from a composed config with bike, terrain, rider, sim,
+  task nodes; checks the combination before any simulation."""
+  spec = task_lib.TaskSpec.from_config(cfg['task'])
+  scene = scene_lib.build(cfg['bike'], cfg['terrain'], rider=cfg['rider'],
+                          sim=cfg.get('sim'), decorate=decorate)
+  physics = physics_lib.BikePhysics.from_scene(scene)
+  task = task_lib.BikeTask(spec)
+  task.check(physics)
+  return task, physics
+
+
+def environment(cfg: Mapping[str, Any], seed: Optional[int] = None,
+                decorate: bool = True) -> control.Environment:
+  """The task as a dm_control `control.Environment` (for dm_control tools)."""
+  task, physics = build(cfg, decorate=decorate)
+  task._random = np.random.RandomState(seed)  # pylint: disable=protected-access
+  return control.Environment(
+      physics, task, n_sub_steps=substeps(physics, task),
+      time_limit=task.spec.horizon * task.spec.control_dt)

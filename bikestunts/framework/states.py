@@ -1,0 +1,178 @@
+"""The 25 observable states of Table 1 (Tan et al. 2014), by readable name.
+
+Each state is a function of the physics and the episode's `Context` (time,
+user commands, the rider's default pose). Pelvis and torso quantities are in
+the bicycle frame's coordinates, as the paper states, and measured from the
+default riding pose. The paper draws its axes graphics-style; we name the
+directions instead (docs/mdp.md maps each name to the paper's symbol).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Callable, Dict, Optional
+
+import mujoco
+import numpy as np
+
+from bikestunts.framework import physics as physics_lib
+
+P = physics_lib.P
+R = 'rider/'
+
+
+@dataclasses.dataclass
+class Context:
+  """Per-episode information a state may need besides the physics.
+
+  Attributes:
+    time: Time since the start of the episode, s.
+    desired: Current user commands by name (e.g. 'handlebar', 'pitch',
+      'rear_wheel_speed', 'front_wheel_speed').
+    pelvis0: Pelvis position in the bicycle frame at the episode's start
+      (the default riding pose).
+    torso0: Torso orientation angles (R = Ry(φ) Rx(ψ) Rz(χ)) at the start.
+  """
+  time: float = 0.0
+  desired: Dict[str, float] = dataclasses.field(default_factory=dict)
+  pelvis0: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
+  torso0: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
+
+
+@dataclasses.dataclass(frozen=True)
+class State:
+  """An observable: name, the paper's symbol, description and unit."""
+  name: str
+  symbol: str
+  description: str
+  unit: str
+  fn: Callable[[physics_lib.BikePhysics, Context], float]
+  needs_rider: bool = False
+  needs: Optional[str] = None  # a cycle part it needs: 'steer', 'front_wheel'
+
+
+def _frame_rotation(physics) -> np.ndarray:
+  return physics.named.data.xmat[P + 'frame'].reshape(3, 3)
+
+
+def pelvis_position(physics) -> np.ndarray:
+  """Pelvis position in the bicycle frame."""
+  rot = _frame_rotation(physics)
+  rel = physics.named.data.xpos[R + 'pelvis'] - physics.named.data.xpos[
+      P + 'frame']
+  return rot.T @ rel
+
+
+def _pelvis_offset(physics, ctx: Context) -> np.ndarray:
+  return pelvis_position(physics) - ctx.pelvis0
+
+
+def torso_angles(physics) -> np.ndarray:
+  """Torso orientation in the bicycle frame as (φ, ψ, χ), R = Ry Rx Rz."""
+  rel = _frame_rotation(physics).T @ physics.named.data.xmat[
+      R + 'torso'].reshape(3, 3)
+  psi = math.asin(float(np.clip(-rel[1, 2], -1.0, 1.0)))
+  phi = math.atan2(rel[0, 2], rel[2, 2])
+  chi = math.atan2(rel[1, 0], rel[1, 1])
+  return np.array([phi, psi, chi])
+
+
+def _torso_rates(physics) -> np.ndarray:
+  """Torso angular velocity relative to the frame, in frame axes (y, x, z)."""
+  rot = _frame_rotation(physics)
+  w = (physics.named.data.cvel[R + 'torso'][:3]
+       - physics.named.data.cvel[P + 'frame'][:3])
+  local = rot.T @ w
+  return np.array([local[1], local[0], local[2]])
+
+
+def tire_height(physics, wheel: str) -> float:
+  """Height of a tire above the ground (ray straight down from the hub), m."""
+  hub = physics.named.data.xpos[P + wheel]
+  geomid = np.zeros(1, np.int32)
+  group = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # terrain is geom group 0
+  dist = mujoco.mj_ray(physics.model.ptr, physics.data.ptr, hub,
+                       np.array([0.0, 0.0, -1.0]), group, 1, -1, geomid)
+  if dist < 0:
+    return 10.0  # nothing below: far above the ground
+  return float(dist - physics.wheel_radius(wheel))
+
+
+def _desired(ctx: Context, name: str) -> float:
+  return ctx.desired.get(name, 0.0)
+
+
+_STATES = [
+    State('time', 't', 'time since the start of the episode', 's',
+          lambda p, c: c.time),
+    State('handlebar', 'θ', 'handlebar angle (> 0 turns left)', 'rad',
+          lambda p, c: p.steer_angle(), needs='steer'),
+    State('roll', 'α', 'roll angle of the bike (> 0 leaning right)', 'rad',
+          lambda p, c: p.roll()),
+    State('roll_rate', 'α̇', 'roll speed', 'rad/s',
+          lambda p, c: p.roll_rate()),
+    State('pitch', 'β', 'pitch angle of the bike (> 0 nose up)', 'rad',
+          lambda p, c: p.pitch()),
+    State('pitch_rate', 'β̇', 'pitch speed', 'rad/s',
+          lambda p, c: p.pitch_rate()),
+    State('yaw', 'γ', 'yaw angle of the bike (> 0 turned left)', 'rad',
+          lambda p, c: p.yaw()),
+    State('yaw_rate', 'γ̇', 'yaw speed', 'rad/s',
+          lambda p, c: p.yaw_rate()),
+    State('rear_wheel_speed', 'v_r', 'rear wheel linear speed', 'm/s',
+          lambda p, c: p.rear_wheel_speed()),
+    State('front_wheel_speed', 'v_f', 'front wheel linear speed', 'm/s',
+          lambda p, c: p.front_wheel_speed(), needs='front_wheel'),
+    State('rear_tire_height', 'h_r', 'rear tire height above the ground',
+          'm', lambda p, c: tire_height(p, 'rear_wheel')),
+    State('front_tire_height', 'h_f', 'front tire height above the ground',
+          'm', lambda p, c: tire_height(p, 'front_wheel'),
+          needs='front_wheel'),
+    State('pelvis_forward', 'x (paper: z)', 'pelvis position, forward',
+          'm', lambda p, c: _pelvis_offset(p, c)[0], needs_rider=True),
+    State('pelvis_left', 'y (paper: x)', 'pelvis position, to the left',
+          'm', lambda p, c: _pelvis_offset(p, c)[1], needs_rider=True),
+    State('pelvis_up', 'z (paper: y)', 'pelvis position, up', 'm',
+          lambda p, c: _pelvis_offset(p, c)[2], needs_rider=True),
+    State('torso_sagittal', 'φ', 'torso orientation in the sagittal plane '
+          '(> 0 bent forward)', 'rad',
+          lambda p, c: torso_angles(p)[0] - c.torso0[0], needs_rider=True),
+    State('torso_coronal', 'ψ', 'torso orientation in the coronal plane '
+          '(> 0 leaning right)', 'rad',
+          lambda p, c: torso_angles(p)[1] - c.torso0[1], needs_rider=True),
+    State('torso_transverse', 'χ', 'torso orientation in the transverse '
+          'plane (> 0 twisted left)', 'rad',
+          lambda p, c: torso_angles(p)[2] - c.torso0[2], needs_rider=True),
+    State('torso_sagittal_rate', 'φ̇', 'torso angular speed, sagittal plane',
+          'rad/s', lambda p, c: _torso_rates(p)[0], needs_rider=True),
+    State('torso_coronal_rate', 'ψ̇', 'torso angular speed, coronal plane',
+          'rad/s', lambda p, c: _torso_rates(p)[1], needs_rider=True),
+    State('torso_transverse_rate', 'χ̇', 'torso angular speed, transverse '
+          'plane', 'rad/s', lambda p, c: _torso_rates(p)[2], needs_rider=True),
+    State('handlebar_error', 'Δθ', 'actual minus desired handlebar angle',
+          'rad', lambda p, c: p.steer_angle() - _desired(c, 'handlebar'),
+          needs='steer'),
+    State('pitch_error', 'Δβ', 'actual minus desired pitch angle', 'rad',
+          lambda p, c: p.pitch() - _desired(c, 'pitch')),
+    State('rear_wheel_speed_error', 'Δv_r', 'actual minus desired rear '
+          'wheel speed', 'm/s',
+          lambda p, c: p.rear_wheel_speed() - _desired(c, 'rear_wheel_speed')),
+    State('front_wheel_speed_error', 'Δv_f', 'actual minus desired front '
+          'wheel speed', 'm/s',
+          lambda p, c: p.front_wheel_speed() - _desired(c,
+                                                        'front_wheel_speed'),
+          needs='front_wheel'),
+]
+
+STATES: Dict[str, State] = {s.name: s for s in _STATES}
+assert len(STATES) == 25, 'Table 1 lists 25 states'
+
+
+def lookup(names, where: str = 'states') -> list:
+  """States by name; raises ValueError naming unknown ones and valid names."""
+  unknown = [n for n in names if n not in STATES]
+  if unknown:
+    raise ValueError(f'unknown state(s) {unknown} in {where}; valid states: '
+                     f'{sorted(STATES)}')
+  return [STATES[n] for n in names]

@@ -1,0 +1,327 @@
+"""`BikeTask`: one config-driven dm_control Task for every stunt.
+
+A task config (conf/task/*.yaml, `task:` node) picks states and actions by
+name (Tables 1 and 2), composes reward terms (eq. 5), and describes the
+initial-state distribution D, the user commands, termination and success.
+`control.Environment` runs it, and so does the search's fast loop
+(`bikestunts.framework.rollout`): the same methods, one place for each piece
+of task logic.
+"""
+
+from __future__ import annotations
+
+import collections
+import dataclasses
+from typing import Any, Dict, List, Mapping, Optional, Sequence
+
+import mujoco
+import numpy as np
+from dm_control.suite import base
+from dm_env import specs
+
+from bikestunts.framework import actions as actions_lib
+from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import rewards as rewards_lib
+from bikestunts.framework import rider_control
+from bikestunts.framework import spec_utils
+from bikestunts.framework import states as states_lib
+
+P = physics_lib.P
+_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC,
+             mujoco.mjtWarning.mjWARN_BADQPOS,
+             mujoco.mjtWarning.mjWARN_BADQVEL)
+
+
+@dataclasses.dataclass
+class Initial:
+  """The initial-state distribution D: perturbations of speed and lean.
+
+  Each quantity is drawn uniformly from value ± noise.
+  """
+  speed: float = 4.0
+  speed_noise: float = 0.5
+  roll: float = 0.0
+  roll_noise: float = 0.03
+  roll_rate: float = 0.0
+  roll_rate_noise: float = 0.3
+
+
+@dataclasses.dataclass
+class Schedule:
+  """A user command over time.
+
+  kind 'constant' holds `value`; kind 'piecewise' holds a value drawn from
+  U(low, high) for a duration drawn from U(hold[0], hold[1]), then draws
+  again; the first `start` seconds hold `value`.
+  """
+  kind: str = 'constant'
+  value: float = 0.0
+  low: float = 0.0
+  high: float = 0.0
+  hold: Sequence[float] = (2.0, 4.0)
+  start: float = 1.0
+
+  def sample(self, rng: np.random.RandomState, horizon: float):
+    """A list of (start time, value) segments covering the horizon."""
+    if self.kind == 'constant':
+      return [(0.0, self.value)]
+    if self.kind != 'piecewise':
+      raise ValueError(f"schedule kind must be 'constant' or 'piecewise', "
+                       f'got {self.kind!r}')
+    segments, t = [(0.0, self.value)], self.start
+    while t < horizon:
+      segments.append((t, float(rng.uniform(self.low, self.high))))
+      t += float(rng.uniform(*self.hold))
+    return segments
+
+
+@dataclasses.dataclass
+class Termination:
+  """When an episode ends early (the cycle has fallen).
+
+  Attributes:
+    max_roll: |roll| limit, rad.
+    max_pitch: |pitch| limit, rad, or None.
+    ground_contact: End when anything but a tire touches the ground.
+  """
+  max_roll: float = 0.8
+  max_pitch: Optional[float] = None
+  ground_contact: bool = True
+
+
+@dataclasses.dataclass
+class Success:
+  """What counts as success in evaluation.
+
+  Attributes:
+    upright_steps: Control steps the cycle must stay up (None: the horizon).
+    max_mean_abs: State name -> bound on the episode mean of |state|.
+  """
+  upright_steps: Optional[int] = None
+  max_mean_abs: Mapping[str, float] = dataclasses.field(default_factory=dict)
+
+
+@dataclasses.dataclass
+class TaskSpec:
+  """A task: what the policy sees and does, and how it is scored.
+
+  Attributes:
+    name: Task name.
+    states: Observed states (Table 1 names, `states.STATES`).
+    actions: Policy actions (Table 2 names, `actions.ACTIONS`).
+    reward: Reward terms (see `rewards`).
+    horizon: Episode length in control steps (the paper: 1000).
+    control_dt: Control period, s (the paper: 0.01).
+    episodes: Initial states per policy evaluation (K).
+    initial: The initial-state distribution D.
+    commands: User commands: 'handlebar', 'pitch', 'rear_wheel_speed',
+      'front_wheel_speed' -> `Schedule`.
+    rider: Fixed parts of the rider's command at the start (e.g.
+      {wheel_speed: 4.0, seated: true}); actions change them from there.
+    termination: When the cycle has fallen.
+    success: What evaluation counts as a success.
+    failed_return: Return of a diverged simulation.
+  """
+  name: str
+  states: Sequence[str]
+  actions: Sequence[str]
+  reward: Sequence[Mapping[str, Any]]
+  horizon: int = 1000
+  control_dt: float = 0.01
+  episodes: int = 3
+  initial: Initial = dataclasses.field(default_factory=Initial)
+  commands: Mapping[str, Schedule] = dataclasses.field(default_factory=dict)
+  rider: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+  termination: Termination = dataclasses.field(default_factory=Termination)
+  success: Success = dataclasses.field(default_factory=Success)
+  failed_return: float = 0.0
+
+  @classmethod
+  def from_config(cls, cfg: Mapping[str, Any]) -> 'TaskSpec':
+    cfg = spec_utils.to_plain(cfg)
+    context = f"task {cfg.get('name')!r}"
+    spec = spec_utils.from_mapping(cls, cfg, context)
+    spec.commands = {k: spec_utils.from_mapping(Schedule, v,
+                                                f'{context}.commands.{k}')
+                     for k, v in dict(spec.commands).items()}
+    valid = ('handlebar', 'pitch', 'rear_wheel_speed', 'front_wheel_speed')
+    unknown = sorted(set(spec.commands) - set(valid))
+    if unknown:
+      raise ValueError(f'{context}: unknown command(s) {unknown}; valid: '
+                       f'{list(valid)}')
+    rider_keys = {'wheel_speed', 'seated', 'handlebar', 'front_brake',
+                  'rear_brake', 'pelvis', 'torso'}
+    unknown = sorted(set(spec.rider) - rider_keys)
+    if unknown:
+      raise ValueError(f'{context}.rider: unknown key(s) {unknown}; valid: '
+                       f'{sorted(rider_keys)}')
+    states_lib.lookup(spec.states, f'{context}.states')
+    actions_lib.lookup(spec.actions, f'{context}.actions')
+    rewards_lib.parse(spec.reward, spec.name)
+    states_lib.lookup(spec.success.max_mean_abs, f'{context}.success')
+    return spec
+
+
+class BikeTask(base.Task):
+  """A stunt as a dm_control Task over a scene with a cycle and a rider."""
+
+  def __init__(self, spec: TaskSpec, random=None):
+    super().__init__(random=random)
+    self.spec = spec
+    self._states = states_lib.lookup(spec.states)
+    self._actions = actions_lib.lookup(spec.actions)
+    self._terms = rewards_lib.parse(spec.reward, spec.name)
+    tracked = list(spec.states) + [n for t in self._terms
+                                   for n in t.state_names()]
+    tracked += list(spec.success.max_mean_abs)
+    self._needed = states_lib.lookup(list(dict.fromkeys(tracked)))
+    self.control: Optional[rider_control.RiderControl] = None
+
+  # ---- configuration checks -------------------------------------------------
+  def check(self, physics: physics_lib.BikePhysics) -> None:
+    """Raises ValueError if the scene cannot run this task."""
+    bike = physics.scene.bike
+    if physics.scene.rider is None:
+      raise ValueError(f'task {self.spec.name!r} needs a rider (rider=adult)')
+    actions_lib.check_bike(self._actions, bike, self.spec.name)
+    for s in self._needed:
+      if s.needs == 'steer' and bike.is_unicycle:
+        raise ValueError(f'task {self.spec.name!r}: state {s.name!r} needs a '
+                         f'handlebar, which bike {bike.name!r} lacks')
+      if s.needs == 'front_wheel' and bike.is_unicycle:
+        raise ValueError(f'task {self.spec.name!r}: state {s.name!r} needs a '
+                         f'front wheel, which bike {bike.name!r} lacks')
+
+  # ---- episode ----------------------------------------------------------
+  def initialize_episode(self, physics: physics_lib.BikePhysics) -> None:
+    """Draws an initial state from D and the user command schedules."""
+    spec, rng = self.spec, self.random
+    init = spec.initial
+    physics.reset()
+    speed = init.speed + rng.uniform(-1, 1) * init.speed_noise
+    roll = init.roll + rng.uniform(-1, 1) * init.roll_noise
+    roll_rate = init.roll_rate + rng.uniform(-1, 1) * init.roll_rate_noise
+    rider_control.start_riding(physics, speed, roll=roll, roll_rate=roll_rate)
+    if self.control is None or self.control.physics is not physics:
+      self.control = rider_control.RiderControl(physics, spec.control_dt)
+    self.control.reset()
+    horizon_s = spec.horizon * spec.control_dt
+    self._schedules = {k: s.sample(rng, horizon_s)
+                       for k, s in spec.commands.items()}
+    rider = dict(spec.rider)
+    self.targets = actions_lib.Targets(
+        handlebar=rider.get('handlebar', 0.0),
+        wheel_speed=rider.get('wheel_speed', speed),
+        front_brake=rider.get('front_brake', 0.0),
+        rear_brake=rider.get('rear_brake', 0.0),
+        pelvis=np.array(rider.get('pelvis', (0.0, 0.0, 0.0)), float),
+        torso=np.array(rider.get('torso', (0.0, 0.0, 0.0)), float),
+        seated=rider.get('seated', True))
+    self.context = states_lib.Context(
+        pelvis0=states_lib.pelvis_position(physics),
+        torso0=states_lib.torso_angles(physics))
+    self._update_commands()
+    self.steps = 0
+    self.fallen = False
+    self.diverged = False
+    self._tire_geoms = {physics.model.name2id(P + w + '_tire', 'geom')
+                        for w in ('rear_wheel', 'front_wheel')
+                        if physics.has_joint(w)}
+    self._abs_sums = collections.defaultdict(float)
+    self._values = self._measure(physics)
+
+  def _update_commands(self) -> None:
+    t = self.context.time
+    for name, segments in self._schedules.items():
+      value = segments[0][1]
+      for start, v in segments:
+        if start <= t:
+          value = v
+      self.context.desired[name] = value
+
+  def _measure(self, physics) -> Dict[str, float]:
+    return {s.name: s.fn(physics, self.context) for s in self._needed}
+
+  def action_spec(self, physics) -> specs.BoundedArray:
+    del physics
+    n = len(self._actions)
+    return specs.BoundedArray((n,), np.float64, -np.ones(n), np.ones(n),
+                              name='normalized_actions')
+
+  def before_step(self, action, physics: physics_lib.BikePhysics) -> None:
+    """Maps normalized actions onto the rider's targets and servos."""
+    action = np.clip(np.asarray(action, float), -1.0, 1.0)
+    dt = self.spec.control_dt
+    for a, value in zip(self._actions, action):
+      high = a.high if a.high is not None else physics.brake_limit('front')
+      a.apply(self.targets, a.low + (value + 1.0) * 0.5 * (high - a.low), dt)
+    self.control.apply(self.targets.command())
+
+  def after_step(self, physics: physics_lib.BikePhysics) -> None:
+    """Advances time and commands; measures states; checks for a fall."""
+    self.steps += 1
+    self.context.time = self.steps * self.spec.control_dt
+    self._update_commands()
+    data = physics.data
+    if (not np.isfinite(data.qpos).all() or not np.isfinite(data.qvel).all()
+        or any(data.warning[w].number for w in _WARNINGS)):
+      self.diverged = True
+      return
+    self._values = self._measure(physics)
+    for name in self.spec.success.max_mean_abs:
+      self._abs_sums[name] += abs(self._values[name])
+    self.fallen = self._has_fallen(physics)
+
+  def _has_fallen(self, physics) -> bool:
+    term = self.spec.termination
+    if abs(physics.roll()) > term.max_roll:
+      return True
+    if term.max_pitch is not None and abs(physics.pitch()) > term.max_pitch:
+      return True
+    if term.ground_contact:
+      data, model = physics.data, physics.model
+      for i in range(data.ncon):
+        c = data.contact[i]
+        g1, g2 = c.geom1, c.geom2
+        world = model.geom_bodyid[g1] == 0 or model.geom_bodyid[g2] == 0
+        if world and g1 not in self._tire_geoms and g2 not in self._tire_geoms:
+          return True
+    return False
+
+  def observation_vector(self) -> np.ndarray:
+    """The task's states, in order, as one vector (what policies see)."""
+    return np.array([self._values[s.name] for s in self._states])
+
+  def get_observation(self, physics) -> 'collections.OrderedDict':
+    del physics
+    return collections.OrderedDict(
+        (s.name, np.array([self._values[s.name]])) for s in self._states)
+
+  def get_reward(self, physics) -> float:
+    del physics
+    if self.diverged or self.fallen:
+      return 0.0
+    return rewards_lib.evaluate(self._terms, self._values,
+                                self.spec.control_dt)
+
+  def get_termination(self, physics) -> Optional[float]:
+    del physics
+    if self.diverged or self.fallen:
+      return 0.0
+    if self.steps >= self.spec.horizon:
+      return 1.0
+    return None
+
+  # ---- evaluation --------------------------------------------------------
+  def mean_abs(self) -> Dict[str, float]:
+    """Episode mean of |state| for the success criteria' states."""
+    return {k: v / max(self.steps, 1) for k, v in self._abs_sums.items()}
+
+  def succeeded(self) -> bool:
+    """Whether the finished episode meets the task's success criteria."""
+    needed = self.spec.success.upright_steps or self.spec.horizon
+    if self.diverged or self.fallen or self.steps < needed:
+      return False
+    means = self.mean_abs()
+    return all(means[k] <= v for k, v in
+               self.spec.success.max_mean_abs.items())

@@ -1,0 +1,195 @@
+"""Tasks: specs match Table 3, rewards match hand computation, termination."""
+
+import math
+
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_module
+
+from bikestunts.framework import actions as actions_lib
+from bikestunts.framework import rewards as rewards_lib
+from bikestunts.framework import rollout
+from bikestunts.framework import spec_utils
+from bikestunts.framework import states as states_lib
+from bikestunts.tasks import base as task_lib
+
+# Table 3 of the paper, in our names (docs/mdp.md maps them to symbols).
+TABLE_3 = {
+    'curb': (['time', 'pitch'], ['rear_accel', 'torso_sagittal_target']),
+    'endo_lift': (['time', 'pitch'],
+                  ['front_brake', 'pelvis_up_target', 'pelvis_forward_target']),
+    'pivot': (['time', 'yaw_rate'],
+              ['steer_rate', 'front_brake', 'pelvis_up_target',
+               'pelvis_forward_target']),
+    'bunny_hop': (['time', 'front_tire_height', 'rear_tire_height'],
+                  ['pelvis_up_target', 'pelvis_forward_target']),
+    'balance_steer': (['handlebar', 'handlebar_error', 'roll', 'roll_rate'],
+                      ['steer_rate']),
+    'wheelie': (['roll', 'roll_rate', 'pitch', 'pitch_rate', 'pitch_error',
+                 'rear_wheel_speed', 'torso_coronal', 'torso_coronal_rate'],
+                ['rear_accel', 'torso_coronal_rate']),
+    'endo_balance': (['handlebar', 'roll', 'roll_rate', 'pitch', 'pitch_rate',
+                      'pitch_error'], ['steer_rate', 'front_brake']),
+    'back_hop': (['roll', 'roll_rate', 'pitch', 'pitch_rate', 'pitch_error',
+                  'pelvis_forward', 'pelvis_left', 'pelvis_up'],
+                 ['pelvis_forward_rate', 'pelvis_left_rate',
+                  'pelvis_up_rate']),
+    'high_wheeler': (['pitch', 'pitch_rate', 'pitch_error',
+                      'front_wheel_speed_error'], ['front_accel']),
+    'unicycle': (['roll', 'roll_rate', 'pitch', 'pitch_rate',
+                  'rear_wheel_speed', 'rear_wheel_speed_error',
+                  'torso_transverse'], ['rear_accel', 'torso_transverse_rate']),
+}
+TASKS = spec_utils.config_names('task')
+
+
+def _cfg(*overrides):
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    return compose('train', overrides=list(overrides))
+
+
+def test_every_table_3_task_has_a_config():
+  assert set(TABLE_3) <= set(TASKS)
+  assert len(states_lib.STATES) == 25 and len(actions_lib.ACTIONS) == 14
+
+
+@pytest.mark.parametrize('name', sorted(TABLE_3))
+def test_specs_match_table_3(name):
+  task, physics = rollout.build(_cfg(f'task={name}'))
+  states, actions = TABLE_3[name]
+  assert list(task.spec.states) == states
+  assert list(task.spec.actions) == actions
+  assert task.action_spec(physics).shape == (len(actions),)
+  task.initialize_episode(physics)
+  assert list(task.get_observation(physics)) == states
+
+
+@pytest.mark.parametrize('name', TASKS)
+def test_episode_runs_without_nan(name):
+  cfg = _cfg(f'task={name}', 'task.horizon=60')
+  task, physics = rollout.build(cfg)
+  rng = np.random.default_rng(0)
+
+  class Random:
+    def act(self, t, obs):
+      assert np.isfinite(obs).all()
+      return rng.uniform(-1, 1, len(task.spec.actions))
+
+  episode = rollout.run_episode(task, physics, Random(), seed=3)
+  assert not episode.diverged
+  assert np.isfinite(episode.ret)
+  assert 1 <= episode.steps <= 60
+
+
+def test_reward_terms_by_hand():
+  terms = rewards_lib.parse([
+      {'term': 'upright'},
+      {'term': 'inverse', 'state': 'handlebar_error', 'weight': 0.05,
+       'eps': 0.1},
+      {'term': 'state', 'state': 'pitch', 'scale': -1.0},
+      {'term': 'product', 'states': ['front_tire_height', 'rear_tire_height'],
+       'scale': 100.0},
+      {'term': 'gated', 'state': 'yaw_rate', 'gate': 'rear_tire_height',
+       'above': 0.01},
+  ], 'by_hand')
+  values = dict(handlebar_error=-0.02, pitch=-0.3, front_tire_height=0.2,
+                rear_tire_height=0.05, yaw_rate=1.5)
+  expected = (1.0 + 0.05 / (0.02 + 0.1) + 0.3 + 100.0 * 0.2 * 0.05
+              + 1.5 * 0.01)
+  assert rewards_lib.evaluate(terms, values, dt=0.01) == pytest.approx(
+      expected)
+  values['rear_tire_height'] = 0.005  # gate closed
+  expected -= 1.5 * 0.01 + 100.0 * 0.2 * 0.05 - 100.0 * 0.2 * 0.005
+  assert rewards_lib.evaluate(terms, values, dt=0.01) == pytest.approx(
+      expected)
+
+
+def test_reward_on_a_constructed_state():
+  """balance_steer's reward from the real physics at a chosen state."""
+  task, physics = rollout.build(_cfg())
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  physics.named.data.qpos['bike/steer'] = 0.07
+  physics.forward()
+  task.context.desired['handlebar'] = 0.1
+  task._values = task._measure(physics)
+  assert task.get_reward(physics) == pytest.approx(
+      1.0 + 0.05 / (abs(0.07 - 0.1) + 0.1), rel=1e-6)
+
+
+def test_termination_fall_horizon_and_divergence():
+  task, physics = rollout.build(_cfg('task.horizon=5'))
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  for _ in range(5):
+    task.before_step(np.zeros(1), physics)
+    physics.step(5)
+    task.after_step(physics)
+  assert task.get_termination(physics) == 1.0  # horizon, not a failure
+  # Fallen: lean the frame past the roll limit.
+  task.initialize_episode(physics)
+  physics.set_rolling(4.0, roll=1.0)
+  task.after_step(physics)
+  assert task.fallen and task.get_termination(physics) == 0.0
+  assert task.get_reward(physics) == 0.0
+  # Diverged: a NaN ends the episode with the failed return.
+  task.initialize_episode(physics)
+  physics.data.qvel[0] = math.nan
+  task.after_step(physics)
+  assert task.diverged and task.get_termination(physics) == 0.0
+
+
+def test_ground_contact_of_the_frame_is_a_fall():
+  task, physics = rollout.build(_cfg())
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  physics.set_rolling(0.0, roll=0.75)  # below the roll limit, but lying down
+  physics.root_qpos()[2] -= 0.3
+  physics.forward()
+  assert task._has_fallen(physics)
+
+
+def test_same_seed_same_initial_state_and_schedule():
+  task, physics = rollout.build(_cfg())
+  runs = []
+  for seed in (5, 5, 6):
+    task._random = np.random.RandomState(seed)
+    task.initialize_episode(physics)
+    runs.append((physics.data.qvel.copy(), task._schedules['handlebar']))
+  np.testing.assert_array_equal(runs[0][0], runs[1][0])
+  assert runs[0][1] == runs[1][1]
+  assert not np.array_equal(runs[0][0], runs[2][0])
+  assert rollout.episode_seeds(7, 3) == rollout.episode_seeds(7, 3)
+  assert rollout.episode_seeds(7, 3) != rollout.episode_seeds(8, 3)
+
+
+def test_environment_and_fast_loop_agree():
+  cfg = _cfg('task.horizon=200')
+
+  class Steer:
+    def act(self, t, obs):
+      return np.array([np.clip(-2.0 * obs[2] - 0.5 * obs[3] - obs[0], -1, 1)])
+
+  task, physics = rollout.build(cfg)
+  fast = rollout.run_episode(task, physics, Steer(), seed=11)
+  env = rollout.environment(cfg, seed=11, decorate=False)
+  step = env.reset()
+  total = 0.0
+  while not step.last():
+    obs = np.concatenate([step.observation[k] for k in cfg.task.states])
+    step = env.step(Steer().act(0.0, obs))
+    total += step.reward
+  assert total == pytest.approx(fast.ret, rel=1e-12)
+
+
+@pytest.mark.parametrize('override,message', [
+    ('task.states=[roll,wobble]', "unknown state(s) ['wobble']"),
+    ('task.actions=[steer_rate,fly]', "unknown action(s) ['fly']"),
+    ('bike=unicycle', "action 'steer_rate' needs a cycle with steer"),
+])
+def test_bad_config_fails_before_simulation(override, message):
+  with pytest.raises(ValueError, match=None) as err:
+    rollout.build(_cfg(override))
+  assert message in str(err.value)
+  assert 'valid' in str(err.value) or 'supports' in str(err.value)
