@@ -412,9 +412,14 @@ def test_checkpoint_save_is_atomic(tmp_path):
 
 
 def _compose(group, name, overrides=()):
+  """Loads conf/<group>/<name>.yaml without its `name` label (the app pops
+  it before instantiating too)."""
   cfg = omegaconf.OmegaConf.load(os.path.join(CONF, group, name + '.yaml'))
-  return omegaconf.OmegaConf.merge(cfg, omegaconf.OmegaConf.from_dotlist(
+  cfg = omegaconf.OmegaConf.merge(cfg, omegaconf.OmegaConf.from_dotlist(
       list(overrides)))
+  if group == 'algo':
+    assert cfg.pop('name', name) == name
+  return cfg
 
 
 def test_configs_instantiate():
@@ -445,3 +450,19 @@ def test_cma_own_stop_criteria_opt_in():
                        cma_stop=True)
   stats = run(s, constant, evaluators.SerialEvaluator())
   assert s.done_reason.startswith('cma:') and len(stats) < 50
+
+
+def crash_on_two(candidate, generation_seed):
+  """Kills its worker process for candidate 2."""
+  del generation_seed
+  if candidate == 2:
+    os._exit(1)  # pylint: disable=protected-access
+  return float(candidate)
+
+
+def test_process_worker_death_is_a_failure():
+  with evaluators.ProcessEvaluator(workers=2, failed_value=-1.0) as e:
+    assert e.map(crash_on_two, [0, 1, 2, 3, 4], 0) == [0.0, 1.0, -1.0, 3.0,
+                                                        4.0]
+    assert e.failures == 1
+    assert e.map(crash_on_two, [5, 6], 1) == [5.0, 6.0]  # Pool restarted.

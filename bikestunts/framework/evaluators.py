@@ -1,7 +1,8 @@
 """Back-ends that evaluate one generation of candidates.
 
 An objective is a picklable callable `objective(candidate, generation_seed)`
-returning a float to MAXIMIZE. All back-ends return the values in candidate
+returning a float to MAXIMIZE, or a pair (float, info dict) whose info is
+kept in `last_infos` (e.g. simulation steps, diverged episodes). All back-ends return the values in candidate
 order and give identical results for any worker count: each candidate is
 evaluated independently with the same `generation_seed`, so any randomness
 inside the objective comes only from the seed and the candidate.
@@ -12,6 +13,7 @@ raised exception is replaced by `failed_value` and counted in `failures`
 logged once through `logging`.
 """
 
+from concurrent import futures
 import logging
 import math
 import multiprocessing
@@ -34,9 +36,11 @@ def _evaluate_chunk(objective, candidates, generation_seed):
   results = []
   for candidate in candidates:
     try:
-      results.append((float(objective(candidate, generation_seed)), None))
+      out = objective(candidate, generation_seed)
+      value, info = out if isinstance(out, tuple) else (out, None)
+      results.append((float(value), None, info))
     except Exception:  # pylint: disable=broad-except
-      results.append((None, traceback.format_exc()))
+      results.append((None, traceback.format_exc(), None))
   return results
 
 
@@ -79,6 +83,7 @@ class Evaluator:
     self.failures = 0
     self.last_failures = 0
     self.evaluations = 0
+    self.last_infos = []
     self._logged = set()
 
   def map(self, objective, candidates, generation_seed):
@@ -98,7 +103,8 @@ class Evaluator:
       raise RuntimeError(f'{type(self).__name__} returned {len(raw)} results '
                          f'for {len(candidates)} candidates')
     values, failed = [], 0
-    for index, (value, error) in enumerate(raw):
+    self.last_infos = [info for _, _, info in raw]
+    for index, (value, error, _) in enumerate(raw):
       if error is not None:
         self._log_once(error, index, generation_seed)
       if error is not None or not math.isfinite(value):
@@ -115,7 +121,7 @@ class Evaluator:
     return values
 
   def _map(self, objective, candidates, generation_seed):
-    """Returns [(value or None, traceback or None)] in candidate order."""
+    """Returns [(value or None, traceback or None, info)] in candidate order."""
     raise NotImplementedError
 
   def _log_once(self, error, index, generation_seed):
@@ -158,7 +164,10 @@ class ProcessEvaluator(Evaluator):
   Workers are started with 'spawn' (default) or 'forkserver', never 'fork':
   MuJoCo and torch are not fork-safe once threads exist. The candidates are
   split into contiguous chunks (a few per worker to balance load); the split
-  affects speed only, never the values.
+  affects speed only, never the values. If a worker process dies (e.g. a
+  segfault in the simulator), the pool is restarted and the candidates of
+  the lost chunks are re-run one by one; a candidate that kills its worker
+  again counts as a failure.
 
   Args:
     workers: number of processes; None means all usable cores.
@@ -180,23 +189,51 @@ class ProcessEvaluator(Evaluator):
 
   def _get_pool(self):
     if self._pool is None:
-      context = multiprocessing.get_context(self.start_method)
-      self._pool = context.Pool(self.workers)
+      self._pool = futures.ProcessPoolExecutor(
+          self.workers, mp_context=multiprocessing.get_context(
+              self.start_method))
     return self._pool
+
+  def _restart(self):
+    if self._pool is not None:
+      self._pool.shutdown(wait=True, cancel_futures=True)
+      self._pool = None
 
   def _map(self, objective, candidates, generation_seed):
     chunks = chunk(candidates, self.workers * self.chunks_per_worker)
-    async_results = [
-        self._get_pool().apply_async(_evaluate_chunk,
-                                     (objective, c, generation_seed))
-        for c in chunks]
-    return [r for result in async_results for r in result.get()]
+    pool = self._get_pool()
+    pending = [pool.submit(_evaluate_chunk, objective, c, generation_seed)
+               for c in chunks]
+    results, lost = [], False
+    for candidates_chunk, future in zip(chunks, pending):
+      try:
+        results.extend(future.result())
+        continue
+      except futures.process.BrokenProcessPool:
+        lost = True
+      results.extend(self._one_by_one(objective, candidates_chunk,
+                                      generation_seed))
+    if lost:
+      logger.warning('a worker process died; restarted the pool')
+    return results
+
+  def _one_by_one(self, objective, candidates, generation_seed):
+    """Re-runs candidates of a lost chunk, each in its own task."""
+    self._restart()
+    results = []
+    for candidate in candidates:
+      future = self._get_pool().submit(_evaluate_chunk, objective,
+                                       [candidate], generation_seed)
+      try:
+        results.extend(future.result())
+      except futures.process.BrokenProcessPool:
+        results.append((None, 'worker process died evaluating a candidate '
+                        '(crash in the objective, e.g. a segfault)', None))
+        self._restart()
+    return results
 
   def close(self):
-    if self._pool is not None:
-      self._pool.close()
-      self._pool.join()
-      self._pool = None
+    self._restart()
 
   def __getstate__(self):
     raise TypeError('ProcessEvaluator is not picklable; checkpoint '
@@ -205,7 +242,7 @@ class ProcessEvaluator(Evaluator):
   def __del__(self):
     pool = getattr(self, '_pool', None)
     if pool is not None:
-      pool.terminate()
+      pool.shutdown(wait=False, cancel_futures=True)
 
 
 class RayEvaluator(Evaluator):

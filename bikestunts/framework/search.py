@@ -136,7 +136,7 @@ class Search:
     improved = bool(values[index] > self.best_value)
     if improved:
       self.best_value = float(values[index])
-      self.best_candidate = copy.deepcopy(candidates[index])
+      self.best_candidate = self._snapshot(candidates[index])
       self.since_improvement = 0
     else:
       self.since_improvement += 1
@@ -154,6 +154,10 @@ class Search:
 
   def _ask(self):
     raise NotImplementedError
+
+  def _snapshot(self, candidate):
+    """A copy of `candidate` that later generations cannot change."""
+    return copy.deepcopy(candidate)
 
   def _tell(self, candidates, values, best_index):
     """Advances the library; returns extra GenerationStats fields."""
@@ -287,6 +291,11 @@ class NeatSearch(Search):
     return [NeatCandidate(population[k], self.config)
             for k in sorted(population)]
 
+  def _snapshot(self, candidate):
+    # Elites are the same objects next generation (their fitness gets
+    # overwritten); copy the genome, share the config.
+    return NeatCandidate(copy.deepcopy(candidate.genome), candidate.config)
+
   def _tell(self, candidates, values, best_index):
     fitness = {c.genome.key: float(v) for c, v in zip(candidates, values)}
 
@@ -396,12 +405,16 @@ class CmaSearch(Search):
 
 def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
                 survival_threshold=0.2, structural_mutation=True,
-                patience=None, reporters=()):
-  """Builds a NeatSearch from algo/neat*.yaml fields (Hydra `_partial_`)."""
+                patience=None, reporters=(), genome_params=None):
+  """Builds a NeatSearch from algo/neat*.yaml fields (Hydra `_partial_`).
+
+  `genome_params` are the policy config's mutation settings
+  (conf/policy/neat.yaml, passed to `make_neat_config`).
+  """
   from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
   config = neat_policy.make_neat_config(
       num_inputs, num_outputs, pop_size=pop_size,
       survival_threshold=survival_threshold,
-      structural_mutation=structural_mutation)
+      structural_mutation=structural_mutation, **dict(genome_params or {}))
   return NeatSearch(config, seed, generations=generations, patience=patience,
                     reporters=reporters)

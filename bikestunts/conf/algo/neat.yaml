@@ -1,6 +1,7 @@
 # NEAT (paper §5.2.3): topology and weights evolve together.
 # Instantiate partially; the app supplies num_inputs, num_outputs and seed:
 #   hydra.utils.instantiate(cfg.algo)(num_inputs=..., num_outputs=..., seed=...)
+name: neat              # run-directory label
 _target_: bikestunts.framework.search.neat_search
 _partial_: true
 pop_size: 90

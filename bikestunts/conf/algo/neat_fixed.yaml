@@ -2,6 +2,7 @@
 # mutations).
 # Instantiate partially; the app supplies num_inputs, num_outputs and seed:
 #   hydra.utils.instantiate(cfg.algo)(num_inputs=..., num_outputs=..., seed=...)
+name: neat_fixed              # run-directory label
 _target_: bikestunts.framework.search.neat_search
 _partial_: true
 pop_size: 90
