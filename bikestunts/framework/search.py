@@ -134,13 +134,14 @@ class Search:
                        'failed_value (the evaluators do)')
     index = int(np.argmax(values))  # First of equals: deterministic.
     improved = bool(values[index] > self.best_value)
+    snapshot = self._snapshot(candidates[index]) if improved else None
+    extra = self._tell(candidates, values, index)
     if improved:
       self.best_value = float(values[index])
-      self.best_candidate = self._snapshot(candidates[index])
+      self.best_candidate = snapshot
       self.since_improvement = 0
     else:
       self.since_improvement += 1
-    extra = self._tell(candidates, values, index)
     stats = GenerationStats(
         generation=self.generation, best=float(values[index]),
         mean=float(values.mean()), median=float(np.median(values)),
@@ -190,7 +191,7 @@ class Search:
     self.history = list(state['history'])
     self._load_algo_state(state['algo'])
     self._asked = pickle.loads(state['asked'])
-    self._relink_asked()
+    self._relink()
 
   def _algo_state(self):
     raise NotImplementedError
@@ -198,8 +199,8 @@ class Search:
   def _load_algo_state(self, state):
     raise NotImplementedError
 
-  def _relink_asked(self):
-    """Hook: after loading, point a pending ask() at the restored objects."""
+  def _relink(self):
+    """Hook: after loading, point candidates at the restored objects."""
 
 
 class NeatCandidate(typing.NamedTuple):
@@ -245,7 +246,8 @@ class NeatSearch(Search):
 
   Args:
     neat_config: neat.Config (e.g. from policies.neat.make_neat_config).
-      Its fitness termination is disabled on a shallow copy: a reached
+      The search works on a deep copy (neat stores its innovation tracker
+      on the genome config) with fitness termination disabled: a reached
       threshold would make Population.run return before reproducing.
     seed: run seed (also seeds neat's draws, isolated from global random).
     generations: generation limit.
@@ -257,9 +259,9 @@ class NeatSearch(Search):
                reporters=()):
     super().__init__(seed, generations, patience)
     import neat  # pylint: disable=import-outside-toplevel
-    config = copy.copy(neat_config)
+    config = copy.deepcopy(neat_config)
     config.no_fitness_termination = True
-    self._rng_state = random.Random(self.seed).getstate()
+    self._rng_state = random.getstate()  # Replaced by Population(seed=).
     self._evaluation = _reporter()
     self._extra_reporters = list(reporters)
     # Population(seed=...) reseeds global random; _with_rng confines it.
@@ -333,7 +335,12 @@ class NeatSearch(Search):
     self._rng_state = state['random']
     self._add_reporters()
 
-  def _relink_asked(self):
+  def _relink(self):
+    # Unpickled candidates carry their own config copies; share ours, and
+    # hand out the restored population's genomes for a pending ask().
+    if self.best_candidate is not None:
+      self.best_candidate = NeatCandidate(self.best_candidate.genome,
+                                          self.config)
     if self._asked is not None:
       self._asked = self._ask()
 
