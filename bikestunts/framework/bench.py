@@ -10,11 +10,11 @@ are not timed). Reports steps per second (one core) and the real-time factor
 A second section times bicycle + rider: every bike a rider can ride, with
 `rider_control.RiderControl` turning a constant command (handlebar 0, driven
 wheel at `--speed`) into servo targets through the IK once per control step,
-then `physics.step(nstep=substeps)`; it is reset to a rolling start every
-`--rider-segment` control steps (untimed). Reports control steps per second,
-the real-time factor at the control rate, the split of a control step (IK,
-the rest of the control layer, physics) and the ratio to a bare
-`mujoco.mj_step(m, d, substeps)` loop.
+then `RiderControl.advance` (`substeps` physics steps); it is reset to a
+rolling start every `--rider-segment` control steps (untimed). Reports
+control steps per second, the real-time factor at the control rate, the
+split of a control step (IK, the rest of the control layer, physics) and the
+ratio to a bare `mujoco.mj_step(m, d, substeps)` loop.
 
 Usage::
 
@@ -122,7 +122,7 @@ def bench_rider(name: str, steps: int, speed: float, segment: int,
 
   Per repeat: (1) the plain control loop (`RiderControl.step`) for the rate;
   (2) the same loop with the control layer (`apply`, with `pose.solve` timed
-  inside it) and `physics.step` timed apart, for the split; (3) a bare
+  inside it) and the physics (`advance`) timed apart, for the split; (3) a bare
   `mujoco.mj_step(m, d, substeps)` loop from the same starts, for the
   framework's overhead. Medians over `repeats`.
   """
@@ -159,7 +159,7 @@ def bench_rider(name: str, steps: int, speed: float, segment: int,
           t0 = time.perf_counter()
           control.apply(command)
           t1 = time.perf_counter()
-          physics.step(nstep=nsub)
+          control.advance()
           t_ctl += t1 - t0
           t_phys += time.perf_counter() - t1
     ik.append(t_ik[0] / steps)
@@ -233,8 +233,8 @@ def render_rider_section(results: Sequence[dict], command: str,
       '(`rider_control.start_riding`); every control step '
       '`RiderControl.step` turns a constant command (handlebar 0, driven '
       f'wheel at {speed:g} m/s) into servo targets through `pose.solve` and '
-      'advances the physics by `substeps` x timestep with '
-      '`physics.step(nstep=substeps)`. No decorative geometry, default '
+      'advances the physics by `substeps` x timestep. No decorative '
+      'geometry, default '
       '`SimOptions`; single process on one core; reset to the rolling start '
       f'every {segment} control steps (resets untimed); median of {repeats} '
       'runs.',
@@ -243,8 +243,9 @@ def render_rider_section(results: Sequence[dict], command: str,
       '- Split (µs per control step, timed in a separate pass): IK = '
       '`pose.solve`; control = the rest of `RiderControl.apply` (targets, '
       'crank reference, servo and brake writes); physics = '
-      '`physics.step(nstep=substeps)` (dm_control: `mj_step2`, '
-      '`mj_step` x (substeps - 1), `mj_step1`, invalid-state check).',
+      '`RiderControl.advance()` (dm_control\'s legacy step on the raw '
+      'pointers: `mj_step2`, `mj_step` x (substeps - 1), `mj_step1`, '
+      'invalid-state check).',
       '- Bare: `mujoco.mj_step(m, d, substeps)` on the raw pointers from '
       'the same starts with the servo targets held; framework / bare is the '
       'ratio of the time per control step.',

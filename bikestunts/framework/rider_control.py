@@ -15,6 +15,7 @@ import dataclasses
 import math
 from typing import Optional, Sequence
 
+import mujoco
 import numpy as np
 
 from bikestunts.framework import physics as physics_lib
@@ -166,7 +167,29 @@ class RiderControl:
   def step(self, command: Command) -> None:
     """Applies a command and advances the physics by one control period."""
     self.apply(command)
-    self.physics.step(nstep=self.substeps)
+    self.advance()
+
+  def advance(self) -> None:
+    """Advances the physics by one control period (`substeps` steps).
+
+    The same MuJoCo calls as dm_control's (legacy) `physics.step(nstep)`, made
+    on the raw pointers, which saves its wrapper overhead (~15-20 µs a call):
+    mj_step2 finishes the step whose mj_step1 ran at the end of the previous
+    call (or in `physics.forward()`: call it after changing the state by
+    hand), and the closing mj_step1 leaves positions and velocities derived
+    from qpos/qvel up to date. Invalid states still raise `PhysicsError`.
+    """
+    physics = self.physics
+    m, d = physics.model.ptr, physics.data.ptr
+    if (not physics.legacy_step
+        or m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4):
+      physics.step(nstep=self.substeps)  # other stepping schemes: as is
+      return
+    with physics.check_invalid_state():
+      mujoco.mj_step2(m, d)
+      if self.substeps > 1:
+        mujoco.mj_step(m, d, self.substeps - 1)
+      mujoco.mj_step1(m, d)
 
   # ---- measurements ------------------------------------------------------
   def attachment_error(self) -> float:

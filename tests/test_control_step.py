@@ -1,0 +1,37 @@
+"""`RiderControl.advance` (raw MuJoCo calls) steps exactly as `physics.step`."""
+
+import numpy as np
+import pytest
+
+from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import rider_control
+from bikestunts.framework import scene as scene_lib
+from bikestunts.framework import spec_utils
+
+
+def _ride(bike, use_advance, steps=30):
+  scene = scene_lib.build(spec_utils.load_config('bike', bike),
+                          spec_utils.load_config('terrain', 'flat'),
+                          spec_utils.load_config('rider', 'adult'),
+                          decorate=False)
+  physics = physics_lib.BikePhysics.from_scene(scene)
+  control = rider_control.RiderControl(physics)
+  rider_control.start_riding(physics, 4.0)
+  out = []
+  for i in range(steps):
+    command = rider_control.Command(handlebar=0.05, wheel_speed=4.0,
+                                    rear_brake=5.0 * (i % 3 == 0),
+                                    seated=i < 20)
+    control.apply(command)
+    if use_advance:
+      control.advance()
+    else:
+      physics.step(nstep=control.substeps)
+    out.append(np.concatenate([physics.data.qpos, physics.data.qvel,
+                               physics.data.site_xpos.ravel()]))
+  return np.array(out)
+
+
+@pytest.mark.parametrize('bike', ['road', 'unicycle'])
+def test_advance_matches_physics_step(bike):
+  np.testing.assert_array_equal(_ride(bike, True), _ride(bike, False))
