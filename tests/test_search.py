@@ -466,3 +466,24 @@ def test_process_worker_death_is_a_failure():
                                                         4.0]
     assert e.failures == 1
     assert e.map(crash_on_two, [5, 6], 1) == [5.0, 6.0]  # Pool restarted.
+
+
+def with_info(candidate, generation_seed):
+  if candidate == 1:
+    return float('inf'), {'diverged': 1}
+  return float(candidate), {'steps': candidate + generation_seed}
+
+
+@pytest.mark.parametrize('backend', ['serial', 'process'])
+def test_objective_may_return_info(backend):
+  if backend == 'serial':
+    evaluator = evaluators.SerialEvaluator()
+  else:
+    evaluator = evaluators.ProcessEvaluator(workers=2)
+  with evaluator:
+    assert evaluator.map(with_info, [0, 1, 2], 10) == [0.0, 0.0, 2.0]
+    assert evaluator.last_infos == [{'steps': 10}, {'diverged': 1},
+                                    {'steps': 12}]
+    assert evaluator.last_failures == 1
+    evaluator.map(flaky, [1, 2], 0)
+    assert evaluator.last_infos == [None, None]

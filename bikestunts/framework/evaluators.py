@@ -2,8 +2,9 @@
 
 An objective is a picklable callable `objective(candidate, generation_seed)`
 returning a float to MAXIMIZE, or a pair (float, info dict) whose info is
-kept in `last_infos` (e.g. simulation steps, diverged episodes). All back-ends return the values in candidate
-order and give identical results for any worker count: each candidate is
+kept in `last_infos` (e.g. simulation steps, diverged episodes; None where
+absent or raised). All back-ends return the values in candidate order and
+give identical results for any worker count: each candidate is
 evaluated independently with the same `generation_seed`, so any randomness
 inside the objective comes only from the seed and the candidate.
 
@@ -30,8 +31,8 @@ def _evaluate_chunk(objective, candidates, generation_seed):
   """Evaluates candidates in order; never raises.
 
   Returns:
-    A list of (value, traceback_text) pairs; traceback_text is None unless
-    the objective raised, in which case value is None.
+    A list of (value, traceback_text, info) triples; traceback_text is None
+    unless the objective raised, in which case value and info are None.
   """
   results = []
   for candidate in candidates:
