@@ -195,6 +195,17 @@ def cpu_model() -> str:
   return platform.processor() or 'unknown'
 
 
+def machine_line() -> str:
+  """The doc's machine line, with the load average when the run ended."""
+  try:
+    load = ', load average {:.1f} at the end of the run'.format(
+        os.getloadavg()[0])
+  except OSError:
+    load = ''
+  return (f'- Machine: {cpu_model()}, {os.cpu_count()} cores (shared with '
+          f'other jobs{load}, so figures are indicative)')
+
+
 def render_section(results: Sequence[dict], command: str, speed: float,
                    segment: int, repeats: int) -> str:
   lines = [
@@ -206,8 +217,7 @@ def render_section(results: Sequence[dict], command: str, speed: float,
       'process, `mujoco.mj_step` on one core, reset to the rolling start '
       f'every {segment} steps (resets untimed); median of {repeats} runs.',
       '',
-      f'- Machine: {cpu_model()}, {os.cpu_count()} cores (shared with other '
-      'jobs, so figures are indicative)',
+      machine_line(),
       f'- Python {platform.python_version()}, MuJoCo {mujoco.__version__}',
       f'- Command: `{command}`',
       '',
@@ -249,8 +259,7 @@ def render_rider_section(results: Sequence[dict], command: str,
       '- Bare: `mujoco.mj_step(m, d, substeps)` on the raw pointers from '
       'the same starts with the servo targets held; framework / bare is the '
       'ratio of the time per control step.',
-      f'- Machine: {cpu_model()}, {os.cpu_count()} cores (shared with other '
-      'jobs, so figures are indicative)',
+      machine_line(),
       f'- Python {platform.python_version()}, MuJoCo {mujoco.__version__}',
       f'- Command: `{command}`',
       '',
