@@ -174,7 +174,7 @@ def test_generation_seed_deterministic_and_distinct():
 
 
 def test_cma_maximizes_quadratic():
-  s = search.CmaSearch(np.zeros(4), 0.5, seed=0, popsize=12, generations=60)
+  s = search.CmaSearch(np.zeros(4), 0.5, seed=0, pop_size=12, generations=60)
   stats = run(s, quadratic, evaluators.SerialEvaluator())
   candidate, value = s.best
   assert value > -1e-4 and np.allclose(candidate, 1.0, atol=1e-2)
@@ -183,7 +183,7 @@ def test_cma_maximizes_quadratic():
 
 
 def test_cma_bounds_respected():
-  s = search.CmaSearch(np.zeros(3), 0.5, seed=1, popsize=10, generations=20,
+  s = search.CmaSearch(np.zeros(3), 0.5, seed=1, pop_size=10, generations=20,
                        bounds=[-0.5, 0.5])
   run(s, quadratic, evaluators.SerialEvaluator())
   assert np.all(np.abs(s.best[0]) <= 0.5 + 1e-12)
@@ -246,7 +246,7 @@ def test_backends_and_worker_counts_identical():
     for evaluator in backends:
       neat_run = run(search.NeatSearch(neat_config(), seed=5, generations=3),
                      noisy_and_fitness, evaluator)
-      cma_run = run(search.CmaSearch(np.zeros(3), 0.3, seed=5, popsize=8,
+      cma_run = run(search.CmaSearch(np.zeros(3), 0.3, seed=5, pop_size=8,
                                      generations=3),
                     noisy_quadratic, evaluator)
       results.append((scalars(neat_run), scalars(cma_run)))
@@ -263,7 +263,7 @@ def test_resume_matches_uninterrupted(tmp_path, algorithm):
     make = lambda: search.NeatSearch(neat_config(), seed=11, generations=4)
     objective = noisy_and_fitness
   else:
-    make = lambda: search.CmaSearch(np.zeros(3), 0.3, seed=11, popsize=8,
+    make = lambda: search.CmaSearch(np.zeros(3), 0.3, seed=11, pop_size=8,
                                     generations=4)
     objective = noisy_quadratic
   full = make()
@@ -313,9 +313,9 @@ def test_resume_with_pending_ask():
 
 
 def test_load_rejects_other_seed_or_algorithm():
-  s = search.CmaSearch(np.zeros(2), 0.3, seed=1, popsize=4)
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=1, pop_size=4)
   with pytest.raises(ValueError, match='seed'):
-    search.CmaSearch(np.zeros(2), 0.3, seed=2, popsize=4).load_state_dict(
+    search.CmaSearch(np.zeros(2), 0.3, seed=2, pop_size=4).load_state_dict(
         s.state_dict())
   with pytest.raises(ValueError, match='CmaSearch'):
     search.NeatSearch(neat_config(), seed=1).load_state_dict(s.state_dict())
@@ -326,7 +326,7 @@ def test_patience_stops_early(algorithm):
   if algorithm == 'neat':
     s = search.NeatSearch(neat_config(), seed=0, generations=50, patience=3)
   else:
-    s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6,
+    s = search.CmaSearch(np.zeros(2), 0.3, seed=0, pop_size=6,
                          generations=50, patience=3)
   stats = run(s, constant, evaluators.SerialEvaluator())
   assert s.done_reason == 'patience'
@@ -335,7 +335,7 @@ def test_patience_stops_early(algorithm):
 
 
 def test_generation_limit():
-  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6, generations=5)
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, pop_size=6, generations=5)
   assert len(run(s, quadratic, evaluators.SerialEvaluator())) == 5
   assert s.done_reason == 'generations'
 
@@ -360,13 +360,13 @@ def test_failures_counted_not_fatal(backend, caplog):
 
 
 def test_search_survives_failing_objective():
-  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6, generations=3)
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, pop_size=6, generations=3)
   evaluator = evaluators.SerialEvaluator(failed_value=-1e9)
   stats = run(s, nan_half, evaluator)
   assert len(stats) == 3 and evaluator.failures > 0
   assert all(math.isfinite(st.min) for st in stats)
   with pytest.raises(ValueError, match='non-finite'):
-    s2 = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6)
+    s2 = search.CmaSearch(np.zeros(2), 0.3, seed=0, pop_size=6)
     s2.ask()
     s2.tell([float('nan')] * 6)
 
@@ -430,7 +430,7 @@ def test_configs_instantiate():
     assert cfg.structural_mutation == (name == 'neat')
   cma_cfg = _compose('algo', 'cma')
   assert cma_cfg.popsize == 90 and cma_cfg.generations == 50
-  s = hydra.utils.instantiate(_compose('algo', 'cma', ['popsize=6']))(
+  s = hydra.utils.instantiate(_compose('algo', 'cma', ['pop_size=6']))(
       x0=np.zeros(2), seed=0)
   assert isinstance(s, search.CmaSearch) and len(s.ask()) == 6
   pytest.importorskip('bikestunts.policies.neat')
@@ -446,7 +446,7 @@ def test_configs_instantiate():
 
 
 def test_cma_own_stop_criteria_opt_in():
-  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, popsize=6, generations=50,
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, pop_size=6, generations=50,
                        cma_stop=True)
   stats = run(s, constant, evaluators.SerialEvaluator())
   assert s.done_reason.startswith('cma:') and len(stats) < 50

@@ -7,9 +7,15 @@ defaults:
   - terrain: flat
   - rider: adult
   - task: balance_steer
+  - policy: neat
+  - algo: neat
+  - evaluator: process
+  - optional task_algo: ${task}_${algo}   # per-combination overrides, if any
+  - experiment: null                      # ready-made studies (conf/experiment)
   - _self_
 
 seed: 0
+resume: false       # continue a killed run in the same output folder
 
 sim:                # scene.SimOptions
   timestep: 0.002
@@ -20,3 +26,12 @@ sim:                # scene.SimOptions
   tolerance: 1.0e-08
   noslip_iterations: 0
   impratio: 1.0
+
+hydra:
+  run:
+    dir: outputs/${task.name}/${algo.name}/seed_${seed}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${task.name}/${algo.name}/seed_${seed}
+  job:
+    chdir: false

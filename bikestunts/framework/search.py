@@ -359,7 +359,7 @@ class CmaSearch(Search):
     x0: initial mean (1-D array).
     sigma0: initial step size.
     seed: run seed.
-    popsize: candidates per generation.
+    pop_size: candidates per generation.
     generations: generation limit.
     patience: see Search.
     bounds: None or [lower, upper] (scalars or per-coordinate lists).
@@ -369,7 +369,7 @@ class CmaSearch(Search):
       failures, a flat generation would end the run early.
   """
 
-  def __init__(self, x0, sigma0, seed, popsize=90, generations=50,
+  def __init__(self, x0, sigma0, seed, pop_size=90, generations=50,
                patience=None, bounds=None, options=None, cma_stop=False):
     super().__init__(seed, generations, patience)
     self.cma_stop = bool(cma_stop)
@@ -378,7 +378,7 @@ class CmaSearch(Search):
         np.random.SeedSequence(self.seed).generate_state(4))
     opts = {'randn': self.random_state.randn,
             'seed': np.nan,  # Do not (re)seed the global generator.
-            'popsize': int(popsize), 'verbose': -9, 'verb_log': 0,
+            'popsize': int(pop_size), 'verbose': -9, 'verb_log': 0,
             'verb_disp': 0, 'maxiter': np.inf}
     if bounds is not None:
       opts['bounds'] = list(bounds)

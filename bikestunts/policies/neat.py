@@ -148,8 +148,8 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
     pop_size: candidates per generation.
     survival_threshold: fraction of each species allowed to reproduce.
     structural_mutation: False zeroes all add/delete node/connection
-      probabilities (the paper's "neuroevolution without augmenting
-      topology" baseline).
+      probabilities and the enabled-bit mutation (the paper's
+      "neuroevolution without augmenting topology" baseline).
     node_add_prob, conn_add_prob, node_delete_prob, conn_delete_prob:
       structural mutation probabilities per child.
     weight_mutate_rate, weight_mutate_power, weight_replace_rate, weight_max:
@@ -164,8 +164,9 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
   Returns:
     The neat.Config, with the 'paper_sigmoid' activation registered.
   """
-  if not structural_mutation:
+  if not structural_mutation:  # a truly fixed topology: nothing toggles either
     node_add_prob = conn_add_prob = node_delete_prob = conn_delete_prob = 0.0
+    enabled_mutate_rate = 0.0
   text = _CONFIG_TEMPLATE.format(
       num_inputs=int(num_inputs), num_outputs=int(num_outputs),
       pop_size=int(pop_size), survival_threshold=float(survival_threshold),

@@ -4,7 +4,7 @@
 name: cma              # run-directory label
 _target_: bikestunts.framework.search.CmaSearch
 _partial_: true
-popsize: 90
+pop_size: 90
 generations: 50
 sigma0: 0.5
 patience: null

@@ -28,7 +28,9 @@ task:
   episodes: 3            # K initial states per evaluation
   initial: {speed: 4.0, speed_noise: 0.5, roll_noise: 0.03, roll_rate_noise: 0.3}
   commands:
-    handlebar: {kind: piecewise, value: 0.0, low: -0.1, high: 0.1, hold: [2.0, 4.0], start: 1.0}
+    handlebar: {kind: piecewise, value: 0.0, low: -0.2, high: 0.2, hold: [2.0, 4.0], start: 1.0}
   rider: {seated: true}
   termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}
-  success: {max_mean_abs: {handlebar_error: 0.05}}
+  # Success: upright for the whole horizon and a mean |handlebar error| well
+  # below the 0.1 rad of a policy that ignores the commands.
+  success: {max_mean_abs: {handlebar_error: 0.06}}

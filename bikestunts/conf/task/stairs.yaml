@@ -27,6 +27,6 @@ task:
   episodes: 3            # K initial states per evaluation
   initial: {speed: 4.0, speed_noise: 0.5, roll_noise: 0.03, roll_rate_noise: 0.3}
   commands:
-    handlebar: {kind: piecewise, value: 0.0, low: -0.1, high: 0.1, hold: [2.0, 4.0], start: 1.0}
+    handlebar: {kind: piecewise, value: 0.0, low: -0.2, high: 0.2, hold: [2.0, 4.0], start: 1.0}
   rider: {seated: true}
   termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}

@@ -1,0 +1,87 @@
+"""bikestunts-train / -eval end to end on tiny settings; exact resume."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+BIN = os.path.dirname(sys.executable)
+TINY = ['algo.pop_size=8', 'algo.generations=4', 'task.horizon=80',
+        'task.episodes=1', 'evaluator=serial']
+
+
+def _train(out, *overrides, check=True, **kwargs):
+  return subprocess.run(
+      [os.path.join(BIN, 'bikestunts-train'), *TINY, f'hydra.run.dir={out}',
+       *overrides], capture_output=True, text=True, check=check, **kwargs)
+
+
+def _result(out):
+  with open(os.path.join(out, 'result.json')) as f:
+    return json.load(f)
+
+
+def test_train_writes_policy_tensorboard_and_checkpoint(tmp_path):
+  out = tmp_path / 'run'
+  proc = _train(out)
+  assert 'gen   3' in proc.stdout  # terminal progress, one line a generation
+  result = _result(out)
+  assert result['generations'] == 4 and result['best_value'] > 0
+  for name in ('best.policy', 'run.yaml', 'checkpoint.pkl', 'result.json'):
+    assert (out / name).exists(), name
+  assert any(f.startswith('events') for f in os.listdir(out / 'tb'))
+  evaluation = subprocess.run(
+      [os.path.join(BIN, 'bikestunts-eval'), f'policy={out}/best.policy',
+       'episodes=3', 'seed=5', 'workers=1'],
+      capture_output=True, text=True, check=True)
+  summary = json.loads(evaluation.stdout.strip().splitlines()[-1])
+  for key in ('success_rate', 'mean_return', 'mean_upright_s'):
+    assert key in summary
+  assert summary['episodes'] == 3
+
+
+@pytest.mark.parametrize('overrides,message', [
+    (['algo=cma', 'policy=neat'], 'use policy= one of'),
+    (['algo=neat', 'policy=spline'], 'use policy=neat'),
+    (['task=balance_steer', 'bike=unicycle'], "needs a cycle with steer"),
+    (['task=nosuchtask'], "Could not find 'task/nosuchtask'"),
+])
+def test_invalid_combinations_fail_at_config_time(tmp_path, overrides,
+                                                  message):
+  proc = _train(tmp_path / 'bad', *overrides, check=False)
+  assert proc.returncode != 0
+  assert message in proc.stderr
+  assert not (tmp_path / 'bad' / 'checkpoint.pkl').exists()
+
+
+def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
+  straight = tmp_path / 'straight'
+  _train(straight, 'seed=7')
+  expected = _result(straight)
+
+  killed = tmp_path / 'killed'
+  cmd = [os.path.join(BIN, 'bikestunts-train'), *TINY,
+         f'hydra.run.dir={killed}', 'seed=7']
+  proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True)
+  # Kill it once the second generation's checkpoint is on disk.
+  deadline = time.time() + 120
+  while time.time() < deadline:
+    line = proc.stdout.readline()
+    if line.startswith('gen   1'):
+      break
+  proc.send_signal(signal.SIGKILL)
+  proc.wait()
+  assert not (killed / 'result.json').exists()
+  again = _train(killed, 'seed=7', check=False)
+  assert 'refusing' not in again.stderr
+  assert again.returncode != 0 and 'resume=true' in again.stderr
+  resumed = _train(killed, 'seed=7', 'resume=true')
+  assert 'resumed at generation 2' in resumed.stdout
+  result = _result(killed)
+  assert result['best_value'] == expected['best_value']
+  assert result['generations'] == expected['generations']
