@@ -429,7 +429,7 @@ def test_configs_instantiate():
     assert cfg.survival_threshold == 0.2 and cfg.patience is None
     assert cfg.structural_mutation == (name == 'neat')
   cma_cfg = _compose('algo', 'cma')
-  assert cma_cfg.popsize == 90 and cma_cfg.generations == 50
+  assert cma_cfg.pop_size == 90 and cma_cfg.generations == 50
   s = hydra.utils.instantiate(_compose('algo', 'cma', ['pop_size=6']))(
       x0=np.zeros(2), seed=0)
   assert isinstance(s, search.CmaSearch) and len(s.ask()) == 6
