@@ -10,6 +10,7 @@ Sign conventions (MuJoCo axes, x forward, y left, z up):
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Optional
 
@@ -33,9 +34,29 @@ class BikePhysics(mjcf.Physics):
     return physics
 
   # ---- structure -----------------------------------------------------------
+  @functools.cached_property
+  def _ix(self) -> dict:
+    """Ids and addresses of the cycle's parts, looked up once.
+
+    dm_control's named indexing costs microseconds a call, which adds up in
+    the control loop; the accessors below use these instead.
+    """
+    m = self.model
+    ix = {'frame': m.name2id(P + 'frame', 'body'), 'qpos': {}, 'dof': {}}
+    for joint in ('steer', 'rear_wheel', 'front_wheel', 'crank'):
+      j = self._try_id(P + joint, 'joint')
+      if j is not None:
+        ix['qpos'][joint] = int(m.jnt_qposadr[j])
+        ix['dof'][joint] = int(m.jnt_dofadr[j])
+    ix['chain'] = self._try_id(P + 'chain', 'equality')
+    ix['radius'] = {w: float(m.geom_size[m.name2id(P + f'{w}_tire', 'geom'),
+                                         0])
+                    for w in ('rear_wheel', 'front_wheel') if w in ix['dof']}
+    return ix
+
   def has_joint(self, name: str) -> bool:
     """Whether the cycle has hinge `name` (e.g. 'steer', 'crank')."""
-    return self._try_id(P + name, 'joint') is not None
+    return name in self._ix['dof']
 
   def _try_id(self, name: str, kind: str) -> Optional[int]:
     try:
@@ -45,12 +66,12 @@ class BikePhysics(mjcf.Physics):
 
   def wheel_radius(self, wheel: str) -> float:
     """Rolling radius of 'rear_wheel' or 'front_wheel' in m."""
-    return float(self.named.model.geom_size[P + f'{wheel}_tire'][0])
+    return self._ix['radius'][wheel]
 
   # ---- frame orientation -----------------------------------------------------
   def frame_xmat(self) -> np.ndarray:
     """Rotation matrix (3x3) of the bicycle frame in the world."""
-    return self.named.data.xmat[P + 'frame'].reshape(3, 3)
+    return self.data.xmat[self._ix['frame']].reshape(3, 3)
 
   def roll(self) -> float:
     """Roll (lean) angle α, rad; > 0 leaning right."""
@@ -76,7 +97,7 @@ class BikePhysics(mjcf.Physics):
   def frame_angular_velocity(self) -> np.ndarray:
     """World angular velocity of the frame, rad/s."""
     # cvel holds (angular, linear) about the subtree COM, in world axes.
-    return self.named.data.cvel[P + 'frame'][:3].copy()
+    return self.data.cvel[self._ix['frame'], :3].copy()
 
   def roll_rate(self) -> float:
     """α̇: angular velocity about the horizontal heading axis, rad/s."""
@@ -97,17 +118,17 @@ class BikePhysics(mjcf.Physics):
     """Handlebar angle θ, rad; > 0 turns left (0 for a unicycle)."""
     if not self.has_joint('steer'):
       return 0.0
-    return float(self.named.data.qpos[P + 'steer'][0])
+    return float(self.data.qpos[self._ix['qpos']['steer']])
 
   def steer_rate(self) -> float:
     """Handlebar angular velocity, rad/s."""
     if not self.has_joint('steer'):
       return 0.0
-    return float(self.named.data.qvel[P + 'steer'][0])
+    return float(self.data.qvel[self._ix['dof']['steer']])
 
   def wheel_spin(self, wheel: str) -> float:
     """Spin of a wheel relative to its parent body, rad/s (> 0 forward)."""
-    return float(self.named.data.qvel[P + wheel][0])
+    return float(self.data.qvel[self._ix['dof'][wheel]])
 
   def rear_wheel_speed(self) -> float:
     """v_r: rear wheel spin times its radius, m/s."""
@@ -119,7 +140,7 @@ class BikePhysics(mjcf.Physics):
 
   def crank_angle(self) -> float:
     """Crank angle, rad (0: right pedal forward)."""
-    return float(self.named.data.qpos[P + 'crank'][0])
+    return float(self.data.qpos[self._ix['qpos']['crank']])
 
   # ---- root ----------------------------------------------------------------
   def root_joint_id(self) -> int:
@@ -143,18 +164,18 @@ class BikePhysics(mjcf.Physics):
   def forward_speed(self) -> float:
     """Frame velocity along its horizontal heading, m/s."""
     forward, _ = self.heading_axes()
-    vel = self.named.data.cvel[P + 'frame'][3:]
+    vel = self.data.cvel[self._ix['frame'], 3:]
     # cvel's linear part is at the subtree COM; fine for heading speed.
     return float(vel @ forward)
 
   def frame_position(self) -> np.ndarray:
     """World position of the frame origin (rear contact point at rest)."""
-    return self.named.data.xpos[P + 'frame'].copy()
+    return self.data.xpos[self._ix['frame']].copy()
 
   # ---- drivetrain and brakes ----------------------------------------------
   def chain_engaged(self) -> bool:
     """Whether the crank is coupled to the driven wheel."""
-    return bool(self.named.data.eq_active[P + 'chain'])
+    return bool(self.data.eq_active[self._ix['chain']])
 
   def set_chain(self, engaged: bool) -> None:
     """Engages (fixed gear) or releases (freewheel) the chain.
@@ -188,7 +209,11 @@ class BikePhysics(mjcf.Physics):
 
   def brake_limit(self, wheel: str) -> float:
     """Maximum brake torque of 'front' or 'rear', N m."""
-    return float(self.named.model.numeric_data[P + f'{wheel}_brake_max'][0])
+    limits = self._ix.setdefault('brake_max', {})
+    if wheel not in limits:
+      limits[wheel] = float(
+          self.named.model.numeric_data[P + f'{wheel}_brake_max'][0])
+    return limits[wheel]
 
   def set_brake(self, wheel: str, torque: float) -> float:
     """Applies a brake torque (clipped to the brake's limit); returns it.
@@ -199,10 +224,8 @@ class BikePhysics(mjcf.Physics):
     limit enters at the next constraint build, i.e. one physics step later
     under dm_control's `step()` (2 ms at the default timestep).
     """
-    torque = float(np.clip(torque, 0.0, self.brake_limit(wheel)))
-    dof = self.model.jnt_dofadr[self.model.name2id(P + f'{wheel}_wheel',
-                                                   'joint')]
-    self.model.dof_frictionloss[dof] = torque
+    torque = min(max(float(torque), 0.0), self.brake_limit(wheel))
+    self.model.dof_frictionloss[self._ix['dof'][f'{wheel}_wheel']] = torque
     return torque
 
   # ---- initial states --------------------------------------------------------

@@ -224,9 +224,9 @@ class BikeTask(base.Task):
     self.steps = 0
     self.fallen = False
     self.diverged = False
-    self._tire_geoms = {physics.model.name2id(P + w + '_tire', 'geom')
-                        for w in ('rear_wheel', 'front_wheel')
-                        if physics.has_joint(w)}
+    self._tire_geoms = np.array([physics.model.name2id(P + w + '_tire', 'geom')
+                                 for w in ('rear_wheel', 'front_wheel')
+                                 if physics.has_joint(w)])
     self._abs_sums = collections.defaultdict(float)
     self._values = self._measure(physics)
 
@@ -278,14 +278,12 @@ class BikeTask(base.Task):
       return True
     if term.max_pitch is not None and abs(physics.pitch()) > term.max_pitch:
       return True
-    if term.ground_contact:
-      data, model = physics.data, physics.model
-      for i in range(data.ncon):
-        c = data.contact[i]
-        g1, g2 = c.geom1, c.geom2
-        world = model.geom_bodyid[g1] == 0 or model.geom_bodyid[g2] == 0
-        if world and g1 not in self._tire_geoms and g2 not in self._tire_geoms:
-          return True
+    if term.ground_contact and physics.data.ncon:
+      # Anything but a tire touching a world (terrain) geom is a fall.
+      geoms = physics.data.contact.geom[:physics.data.ncon]
+      on_world = (physics.model.geom_bodyid[geoms] == 0).any(axis=1)
+      tire = np.isin(geoms, self._tire_geoms).any(axis=1)
+      return bool((on_world & ~tire).any())
     return False
 
   def observation_vector(self) -> np.ndarray:
