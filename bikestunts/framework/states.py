@@ -42,7 +42,12 @@ class Context:
 
 @dataclasses.dataclass(frozen=True)
 class State:
-  """An observable: name, the paper's symbol, description and unit."""
+  """An observable: name, the paper's symbol, description and unit.
+
+  `scale` is the state's typical magnitude: policies see value / scale, so
+  that every input starts out on a similar footing (NEAT's initial weights
+  are of order one; an unscaled 0.05 rad would barely move a sigmoid).
+  """
   name: str
   symbol: str
   description: str
@@ -50,6 +55,7 @@ class State:
   fn: Callable[[physics_lib.BikePhysics, Context], float]
   needs_rider: bool = False
   needs: Optional[str] = None  # a cycle part it needs: 'steer', 'front_wheel'
+  scale: float = 1.0
 
 
 def _frame_rotation(physics) -> np.ndarray:
@@ -105,64 +111,64 @@ def _desired(ctx: Context, name: str) -> float:
 
 _STATES = [
     State('time', 't', 'time since the start of the episode', 's',
-          lambda p, c: c.time),
+          lambda p, c: c.time, scale=1.0),
     State('handlebar', 'θ', 'handlebar angle (> 0 turns left)', 'rad',
-          lambda p, c: p.steer_angle(), needs='steer'),
+          lambda p, c: p.steer_angle(), needs='steer', scale=0.2),
     State('roll', 'α', 'roll angle of the bike (> 0 leaning right)', 'rad',
-          lambda p, c: p.roll()),
+          lambda p, c: p.roll(), scale=0.1),
     State('roll_rate', 'α̇', 'roll speed', 'rad/s',
-          lambda p, c: p.roll_rate()),
+          lambda p, c: p.roll_rate(), scale=0.5),
     State('pitch', 'β', 'pitch angle of the bike (> 0 nose up)', 'rad',
-          lambda p, c: p.pitch()),
+          lambda p, c: p.pitch(), scale=0.2),
     State('pitch_rate', 'β̇', 'pitch speed', 'rad/s',
-          lambda p, c: p.pitch_rate()),
+          lambda p, c: p.pitch_rate(), scale=1.0),
     State('yaw', 'γ', 'yaw angle of the bike (> 0 turned left)', 'rad',
-          lambda p, c: p.yaw()),
+          lambda p, c: p.yaw(), scale=1.0),
     State('yaw_rate', 'γ̇', 'yaw speed', 'rad/s',
-          lambda p, c: p.yaw_rate()),
+          lambda p, c: p.yaw_rate(), scale=1.0),
     State('rear_wheel_speed', 'v_r', 'rear wheel linear speed', 'm/s',
-          lambda p, c: p.rear_wheel_speed()),
+          lambda p, c: p.rear_wheel_speed(), scale=4.0),
     State('front_wheel_speed', 'v_f', 'front wheel linear speed', 'm/s',
-          lambda p, c: p.front_wheel_speed(), needs='front_wheel'),
+          lambda p, c: p.front_wheel_speed(), needs='front_wheel', scale=4.0),
     State('rear_tire_height', 'h_r', 'rear tire height above the ground',
-          'm', lambda p, c: tire_height(p, 'rear_wheel')),
+          'm', lambda p, c: tire_height(p, 'rear_wheel'), scale=0.1),
     State('front_tire_height', 'h_f', 'front tire height above the ground',
           'm', lambda p, c: tire_height(p, 'front_wheel'),
-          needs='front_wheel'),
+          needs='front_wheel', scale=0.1),
     State('pelvis_forward', 'x (paper: z)', 'pelvis position, forward',
-          'm', lambda p, c: _pelvis_offset(p, c)[0], needs_rider=True),
+          'm', lambda p, c: _pelvis_offset(p, c)[0], needs_rider=True, scale=0.1),
     State('pelvis_left', 'y (paper: x)', 'pelvis position, to the left',
-          'm', lambda p, c: _pelvis_offset(p, c)[1], needs_rider=True),
+          'm', lambda p, c: _pelvis_offset(p, c)[1], needs_rider=True, scale=0.1),
     State('pelvis_up', 'z (paper: y)', 'pelvis position, up', 'm',
-          lambda p, c: _pelvis_offset(p, c)[2], needs_rider=True),
+          lambda p, c: _pelvis_offset(p, c)[2], needs_rider=True, scale=0.1),
     State('torso_sagittal', 'φ', 'torso orientation in the sagittal plane '
           '(> 0 bent forward)', 'rad',
-          lambda p, c: torso_angles(p)[0] - c.torso0[0], needs_rider=True),
+          lambda p, c: torso_angles(p)[0] - c.torso0[0], needs_rider=True, scale=0.3),
     State('torso_coronal', 'ψ', 'torso orientation in the coronal plane '
           '(> 0 leaning right)', 'rad',
-          lambda p, c: torso_angles(p)[1] - c.torso0[1], needs_rider=True),
+          lambda p, c: torso_angles(p)[1] - c.torso0[1], needs_rider=True, scale=0.3),
     State('torso_transverse', 'χ', 'torso orientation in the transverse '
           'plane (> 0 twisted left)', 'rad',
-          lambda p, c: torso_angles(p)[2] - c.torso0[2], needs_rider=True),
+          lambda p, c: torso_angles(p)[2] - c.torso0[2], needs_rider=True, scale=0.3),
     State('torso_sagittal_rate', 'φ̇', 'torso angular speed, sagittal plane',
-          'rad/s', lambda p, c: _torso_rates(p)[0], needs_rider=True),
+          'rad/s', lambda p, c: _torso_rates(p)[0], needs_rider=True, scale=1.0),
     State('torso_coronal_rate', 'ψ̇', 'torso angular speed, coronal plane',
-          'rad/s', lambda p, c: _torso_rates(p)[1], needs_rider=True),
+          'rad/s', lambda p, c: _torso_rates(p)[1], needs_rider=True, scale=1.0),
     State('torso_transverse_rate', 'χ̇', 'torso angular speed, transverse '
-          'plane', 'rad/s', lambda p, c: _torso_rates(p)[2], needs_rider=True),
+          'plane', 'rad/s', lambda p, c: _torso_rates(p)[2], needs_rider=True, scale=1.0),
     State('handlebar_error', 'Δθ', 'actual minus desired handlebar angle',
           'rad', lambda p, c: p.steer_angle() - _desired(c, 'handlebar'),
-          needs='steer'),
+          needs='steer', scale=0.1),
     State('pitch_error', 'Δβ', 'actual minus desired pitch angle', 'rad',
-          lambda p, c: p.pitch() - _desired(c, 'pitch')),
+          lambda p, c: p.pitch() - _desired(c, 'pitch'), scale=0.1),
     State('rear_wheel_speed_error', 'Δv_r', 'actual minus desired rear '
           'wheel speed', 'm/s',
-          lambda p, c: p.rear_wheel_speed() - _desired(c, 'rear_wheel_speed')),
+          lambda p, c: p.rear_wheel_speed() - _desired(c, 'rear_wheel_speed'), scale=1.0),
     State('front_wheel_speed_error', 'Δv_f', 'actual minus desired front '
           'wheel speed', 'm/s',
           lambda p, c: p.front_wheel_speed() - _desired(c,
                                                         'front_wheel_speed'),
-          needs='front_wheel'),
+          needs='front_wheel', scale=1.0),
 ]
 
 STATES: Dict[str, State] = {s.name: s for s in _STATES}

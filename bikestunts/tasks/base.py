@@ -227,6 +227,10 @@ class BikeTask(base.Task):
     self._tire_geoms = np.array([physics.model.name2id(P + w + '_tire', 'geom')
                                  for w in ('rear_wheel', 'front_wheel')
                                  if physics.has_joint(w)])
+    # Per-geom masks for the fall check (np.isin per step costs ~20 µs).
+    self._world_geom = physics.model.geom_bodyid == 0
+    self._tire_geom = np.zeros(physics.model.ngeom, bool)
+    self._tire_geom[self._tire_geoms.astype(int)] = True
     self._abs_sums = collections.defaultdict(float)
     self._values = self._measure(physics)
 
@@ -250,9 +254,10 @@ class BikeTask(base.Task):
 
   def before_step(self, action, physics: physics_lib.BikePhysics) -> None:
     """Maps normalized actions onto the rider's targets and servos."""
-    action = np.clip(np.asarray(action, float), -1.0, 1.0)
+    action = np.asarray(action, float).tolist()  # Python floats: faster
     dt = self.spec.control_dt
     for a, value in zip(self._actions, action):
+      value = min(max(value, -1.0), 1.0)
       high = a.high if a.high is not None else physics.brake_limit('front')
       a.apply(self.targets, a.low + (value + 1.0) * 0.5 * (high - a.low), dt)
     self.control.apply(self.targets.command())
@@ -262,7 +267,7 @@ class BikeTask(base.Task):
     self.steps += 1
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
-    data = physics.data
+    data = physics.data.ptr  # mujoco.MjData: no dm_control wrapper per field
     if (not np.isfinite(data.qpos).all() or not np.isfinite(data.qvel).all()
         or any(data.warning[w].number for w in _WARNINGS)):
       self.diverged = True
@@ -278,22 +283,26 @@ class BikeTask(base.Task):
       return True
     if term.max_pitch is not None and abs(physics.pitch()) > term.max_pitch:
       return True
-    if term.ground_contact and physics.data.ncon:
+    data = physics.data.ptr
+    if term.ground_contact and data.ncon:
       # Anything but a tire touching a world (terrain) geom is a fall.
-      geoms = physics.data.contact.geom[:physics.data.ncon]
-      on_world = (physics.model.geom_bodyid[geoms] == 0).any(axis=1)
-      tire = np.isin(geoms, self._tire_geoms).any(axis=1)
-      return bool((on_world & ~tire).any())
+      world, tire = self._world_geom, self._tire_geom
+      for g1, g2 in data.contact.geom[:data.ncon].tolist():  # a few contacts
+        if (world[g1] or world[g2]) and not (tire[g1] or tire[g2]):
+          return True
     return False
 
   def observation_vector(self) -> np.ndarray:
-    """The task's states, in order, as one vector (what policies see)."""
-    return np.array([self._values[s.name] for s in self._states])
+    """What policies see: the task's states in order, each divided by its
+    typical magnitude (`State.scale`)."""
+    return np.array([self._values[s.name] / s.scale for s in self._states])
 
   def get_observation(self, physics) -> 'collections.OrderedDict':
+    """The same normalized values as `observation_vector`, by state name."""
     del physics
+    vector = self.observation_vector()
     return collections.OrderedDict(
-        (s.name, np.array([self._values[s.name]])) for s in self._states)
+        (s.name, vector[k:k + 1]) for k, s in enumerate(self._states))
 
   def get_reward(self, physics) -> float:
     del physics
