@@ -15,7 +15,8 @@ def test_bench_writes_table_idempotently(tmp_path):
   for _ in range(2):
     result = subprocess.run([BENCH, '--steps', '20', '--segment', '10',
                              '--repeats', '1', '--rider-steps', '4',
-                             '--rider-segment', '2', '--out', str(doc)],
+                             '--rider-segment', '2', '--rollout-steps', '0',
+                             '--out', str(doc)],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
   text = doc.read_text()
@@ -35,3 +36,29 @@ def test_bench_writes_table_idempotently(tmp_path):
     row = [l for l in rider.splitlines() if l.startswith(f'| {name} |')]
     assert len(row) == 1, rider
     assert row[0].split('|')[4].strip() == '5'  # substeps at 0.01 s / 2 ms
+
+
+def test_bench_rollout_section(tmp_path):
+  """Framework vs bare loop and batch vs process pool, tiny step counts."""
+  doc = tmp_path / 'performance.md'
+  for _ in range(2):
+    result = subprocess.run([BENCH, '--steps', '10', '--segment', '10',
+                             '--repeats', '1', '--rider-steps', '0',
+                             '--rollout-steps', '20', '--rollout-seeds', '1',
+                             '--rollout-check', '20', '--batch-candidates',
+                             '2', '--batch-steps', '5', '--out', str(doc)],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+  text = doc.read_text()
+  assert text.count('<!-- bench:rollout -->') == 1
+  assert text.count('<!-- /bench:rollout -->') == 1
+  assert text.count('<!-- bench:bicycles -->') == 1
+  section = text.split('<!-- bench:rollout -->')[1].split(
+      '<!-- /bench:rollout')[0]
+  assert '| **framework / bare** |' in section
+  assert 'mujoco.batch, 2 threads' in section
+  assert 'ProcessEvaluator, 2 workers' in section
+  assert '--rollout-steps 20' in section
+  # The two loops follow the same trajectory (to rounding).
+  line = [l for l in section.splitlines() if 'differ by at most' in l][0]
+  assert float(line.split('at most ')[1].split(' ')[0]) < 1e-9

@@ -69,8 +69,9 @@ class Action:
 
 
 def _steer_rate(t: Targets, v: float, dt: float) -> None:
-  t.handlebar = float(np.clip(t.handlebar + v * dt, -HANDLEBAR_LIMIT,
-                              HANDLEBAR_LIMIT))
+  # min/max, not np.clip: a scalar np.clip costs ~4 µs (NaN passes either way).
+  t.handlebar = float(min(max(t.handlebar + v * dt, -HANDLEBAR_LIMIT),
+                          HANDLEBAR_LIMIT))
 
 
 def _accelerate(t: Targets, v: float, dt: float) -> None:

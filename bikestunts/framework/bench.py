@@ -16,6 +16,11 @@ control steps per second, the real-time factor at the control rate, the
 split of a control step (IK, the rest of the control layer, physics) and the
 ratio to a bare `mujoco.mj_step(m, d, substeps)` loop.
 
+A third section (`bench_rollout`) times the framework's episode loop
+(`rollout.run_episode`) on the default task against a bare hand-written
+loop with the same policy, IK and physics, and one generation of candidates
+under `mujoco.batch` lockstep stepping against the `ProcessEvaluator`.
+
 Usage::
 
   bikestunts-bench --steps 20000 --rider-steps 2000 [--out docs/performance.md]
@@ -317,6 +322,25 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
   parser.add_argument('--rider-segment', type=int, default=100,
                       help='control steps between resets to the rolling '
                       'start')
+  parser.add_argument('--rollout-steps', type=int, default=1000,
+                      help='episode length for the framework vs bare loop '
+                      'section (0: skip it)')
+  parser.add_argument('--rollout-seeds', type=int, default=3,
+                      help='episodes (seeds 0..n-1) per repeat')
+  parser.add_argument('--rollout-check', type=int, default=300,
+                      help='control steps over which the two loops are '
+                      'checked to follow the same trajectory')
+  parser.add_argument('--batch-candidates', type=int, default=16,
+                      help='candidates of the mujoco.batch vs process pool '
+                      'generation (0: skip it)')
+  parser.add_argument('--batch-steps', type=int, default=300,
+                      help='control steps of each candidate episode')
+  parser.add_argument('--batch-workers', type=int, default=2,
+                      help='threads (batch) and processes (pool)')
+  parser.add_argument('--sections', nargs='*',
+                      default=['bicycles', 'rider', 'rollout'],
+                      choices=['bicycles', 'rider', 'rollout'],
+                      help='sections to run and rewrite (default: all)')
   parser.add_argument('--out', default=REPO_DOCS,
                       help='markdown file whose bench sections are rewritten')
   args = parser.parse_args(argv)
@@ -325,13 +349,13 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
   if unknown:
     parser.error(f'unknown bike(s) {unknown}; valid: {bike_configs()}')
   results = []
-  for name in names:
+  for name in names if 'bicycles' in args.sections else []:
     r = bench_bike(name, args.steps, args.speed, args.segment, args.repeats)
     print(f"{name:>14s}: {r['rate']:10,.0f} steps/s  RTF {r['rtf']:7.1f}  "
           f"(dt {r['timestep']:g} s)")
     results.append(r)
   rider_results = []
-  if args.rider_steps > 0:
+  if args.rider_steps > 0 and 'rider' in args.sections:
     for name in [n for n in names if n in rider_bikes()]:
       r = bench_rider(name, args.rider_steps, args.speed, args.rider_segment,
                       args.repeats)
@@ -343,13 +367,44 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
   argv_shown = list(sys.argv[1:] if argv is None else argv)
   command = ' '.join(['bikestunts-bench']
                      + [shlex.quote(a) for a in argv_shown])
-  update_doc(args.out, render_section(results, command, args.speed,
-                                      args.segment, args.repeats))
+  if results:
+    update_doc(args.out, render_section(results, command, args.speed,
+                                        args.segment, args.repeats))
   if rider_results:
     update_doc(args.out, render_rider_section(
         rider_results, command, args.speed, args.rider_segment,
         args.repeats), RIDER_SECTION)
+  if args.rollout_steps > 0 and 'rollout' in args.sections:
+    _rollout_section(args, command)
   print(f'updated {os.path.abspath(args.out)}')
+
+
+def _rollout_section(args, command: str) -> None:
+  """Runs and writes the framework vs bare loop (and batch) section."""
+  from bikestunts.framework import bench_rollout  # pylint: disable=g-import-not-at-top
+  cfg = bench_rollout.default_config()
+  loops = bench_rollout.bench_loops(cfg, args.rollout_steps,
+                                    list(range(args.rollout_seeds)),
+                                    args.repeats, args.rollout_check)
+  print(f"rollout: framework {loops['framework']:,.0f}  bare "
+        f"{loops['bare']:,.0f}  physics only {loops['physics']:,.0f} "
+        f"control steps/s; framework/bare {loops['ratio']:.2f} (wall), "
+        f"{loops['ratio_cpu']:.2f} (CPU); max obs diff "
+        f"{loops['max_obs_diff']:.1e}")
+  generation = None
+  if args.batch_candidates > 0:
+    generation = bench_rollout.bench_generation(
+        cfg, args.batch_candidates, args.batch_steps, args.repeats,
+        args.batch_workers)
+    print('generation: ' + '  '.join(
+        f'{k} {generation[k]:,.0f}'
+        for k in ('batch', 'batch_1thread', 'process', 'serial'))
+          + ' candidate control steps/s')
+  versions = (f'- Python {platform.python_version()}, '
+              f'MuJoCo {mujoco.__version__}')
+  update_doc(args.out, bench_rollout.render_section(
+      loops, generation, command, machine_line(), versions),
+             bench_rollout.SECTION)
 
 
 if __name__ == '__main__':

@@ -81,7 +81,7 @@ class BikePhysics(mjcf.Physics):
   def pitch(self) -> float:
     """Pitch angle β, rad; > 0 nose up."""
     r = self.frame_xmat()
-    return math.asin(np.clip(r[2, 0], -1.0, 1.0))
+    return math.asin(min(max(float(r[2, 0]), -1.0), 1.0))
 
   def yaw(self) -> float:
     """Heading γ, rad; > 0 turned left of +x."""
@@ -101,8 +101,10 @@ class BikePhysics(mjcf.Physics):
 
   def roll_rate(self) -> float:
     """α̇: angular velocity about the horizontal heading axis, rad/s."""
-    forward, _ = self.heading_axes()
-    return float(self.frame_angular_velocity() @ forward)
+    # Python floats (no temporary arrays): this runs every control step.
+    g = self.yaw()
+    w = self.data.ptr.cvel[self._ix['frame']]
+    return float(w[0]) * math.cos(g) + float(w[1]) * math.sin(g)
 
   def pitch_rate(self) -> float:
     """β̇: nose-up angular velocity about the horizontal lateral axis."""

@@ -131,8 +131,8 @@ class RiderControl:
     omega_ref = (wheel_speed + self.speed_gain * error) * scale
     ref = crank if self._crank_ref is None else self._crank_ref
     ref += omega_ref * self.control_dt
-    self._crank_ref = float(np.clip(ref, crank - self.max_lead,
-                                    crank + self.max_lead))
+    self._crank_ref = float(min(max(ref, crank - self.max_lead),
+                                crank + self.max_lead))
     return self._crank_ref
 
   def target(self, command: Command) -> pose_lib.PoseTarget:

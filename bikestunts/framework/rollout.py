@@ -58,12 +58,15 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
   task.initialize_episode(physics)
   if hasattr(policy, 'reset'):
     policy.reset()
-  n = substeps(physics, task)
+  # RiderControl.advance: the MuJoCo calls of physics.step(substeps) on the
+  # raw pointers (same trajectory, without dm_control's per-call overhead).
+  assert task.control.substeps == substeps(physics, task)
+  advance = task.control.advance
   total = 0.0
   for _ in range(task.spec.horizon):
     action = policy.act(task.context.time, task.observation_vector())
     task.before_step(action, physics)
-    physics.step(n)
+    advance()
     task.after_step(physics)
     total += task.get_reward(physics)
     if task.get_termination(physics) is not None:
