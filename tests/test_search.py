@@ -413,8 +413,10 @@ def test_checkpoint_save_is_atomic(tmp_path):
 
 def _compose(group, name, overrides=()):
   """Loads conf/<group>/<name>.yaml without its `name` label (the app pops
-  it before instantiating too)."""
+  it before instantiating too) and its defaults list (Hydra composition
+  consumes it: algo/cma.yaml selects policy=linear there)."""
   cfg = omegaconf.OmegaConf.load(os.path.join(CONF, group, name + '.yaml'))
+  cfg.pop('defaults', None)
   cfg = omegaconf.OmegaConf.merge(cfg, omegaconf.OmegaConf.from_dotlist(
       list(overrides)))
   if group == 'algo':
