@@ -506,7 +506,8 @@ def render_section(loops: dict, generation: Optional[dict],
         '',
         'Reading: under `mujoco.batch` only `Batch.step` runs on the '
         'threads; the observations, policy and one `pose.solve` per '
-        'simulation stay serial Python in one process (a quarter to a third of the '
+        'simulation stay serial Python in one process (a quarter to a '
+        'third of the '
         'bare loop\'s time per control step, see above), so the batch can '
         'at best parallelize the physics part, and the 1-thread / 2-thread '
         'ratio shows how much of the second core it actually got. Its lead '
