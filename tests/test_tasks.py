@@ -114,8 +114,10 @@ def test_reward_on_a_constructed_state():
   physics.forward()
   task.context.desired['handlebar'] = 0.1
   task._values = task._measure(physics)
+  inverse = [t for t in task.spec.reward if t['term'] == 'inverse'][0]
+  assert inverse['state'] == 'handlebar_error'
   assert task.get_reward(physics) == pytest.approx(
-      1.0 + 0.05 / (abs(0.07 - 0.1) + 0.1), rel=1e-6)
+      1.0 + inverse['weight'] / (abs(0.07 - 0.1) + inverse['eps']), rel=1e-6)
 
 
 def test_termination_fall_horizon_and_divergence():

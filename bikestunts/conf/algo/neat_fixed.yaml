@@ -9,4 +9,4 @@ pop_size: 90
 generations: 50
 survival_threshold: 0.2
 structural_mutation: false
-patience: null
+patience: 3              # stop after 3 generations without a new best (paper §5.2.3)

@@ -16,6 +16,11 @@
 defaults:
   - override /task: balance_steer
 
+# Every run goes the full number of generations, so the curves compare
+# like with like (the everyday default stops after 3 without a new best).
+algo:
+  patience: null
+
 hydra:
   sweeper:
     params:

@@ -22,10 +22,10 @@ task:
   actions: [steer_rate]
   reward:
     - {term: upright}
-    - {term: inverse, state: handlebar_error, weight: 0.05, eps: 0.1}
+    - {term: inverse, state: handlebar_error, weight: 0.2, eps: 0.05}
   horizon: 1000          # control steps of 0.01 s
   control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
+  episodes: 1            # K initial states per evaluation (new ones every generation)
   initial: {speed: 4.0, speed_noise: 0.5, roll_noise: 0.03, roll_rate_noise: 0.3}
   commands:
     handlebar: {kind: piecewise, value: 0.0, low: -0.2, high: 0.2, hold: [2.0, 4.0], start: 1.0}
