@@ -17,6 +17,10 @@ defaults:
 seed: 0
 resume: false       # continue a killed run in the same output folder
 
+selection:          # which policy is kept as best.policy at the end
+  candidates: 5     # champions of the last generations re-scored (0: best ever)
+  episodes: 6       # held-out validation episodes each
+
 sim:                # scene.SimOptions
   timestep: 0.002
   integrator: implicitfast

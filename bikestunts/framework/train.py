@@ -8,6 +8,8 @@ Each run writes to outputs/<task>/<algo>/seed_<n>/ (multiruns to
 multirun/<date>/<task>/<algo>/seed_<n>/): `tb/` (TensorBoard), `best.policy`,
 `run.yaml` (the composed config, read by bikestunts-eval), `checkpoint.pkl`
 (every generation; `resume=true` continues exactly) and `result.json`.
+At the end the last generations' champions are re-scored on common held-out
+episodes and the best is kept as `best.policy` (`selection.*`).
 """
 
 from __future__ import annotations
@@ -61,6 +63,7 @@ class EpisodeObjective:
   policy_cfg: Optional[Dict[str, Any]] = None
   num_obs: int = 0
   num_actions: int = 0
+  episodes: Optional[int] = None  # None: the task's K
 
   def policy(self, candidate):
     if self.family == 'neat':
@@ -74,8 +77,8 @@ class EpisodeObjective:
     task, physics = _built(self.cfg_json)
     policy = self.policy(candidate)
     episodes = [rollout.run_episode(task, physics, policy, s)
-                for s in rollout.episode_seeds(generation_seed,
-                                               task.spec.episodes)]
+                for s in rollout.episode_seeds(
+                    generation_seed, self.episodes or task.spec.episodes)]
     info = dict(steps=sum(e.steps for e in episodes),
                 diverged=sum(e.diverged for e in episodes))
     return float(np.mean([e.ret for e in episodes])), info
@@ -151,7 +154,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   num_obs, num_actions = len(task.spec.states), len(task.spec.actions)
   search, objective = make_search(cfg, num_obs, num_actions)
   ckpt_path = os.path.join(out_dir, 'checkpoint.pkl')
-  extra = {'wall_time': 0.0}
+  extra = {'wall_time': 0.0, 'elites': []}
   if os.path.exists(ckpt_path):
     if not cfg.resume:
       raise ValueError(f'{out_dir} already holds a run; pass resume=true to '
@@ -177,6 +180,10 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       values = evaluator.map(objective, candidates, search.generation_seed)
       eval_time = time.time() - t0
       stats = search.tell(values)
+      keep = cfg.selection.candidates
+      extra['elites'] = (extra['elites'] + [
+          (stats.generation, stats.best,
+           candidates[int(np.argmax(values))])])[-keep:] if keep else []
       infos = [i or {} for i in evaluator.last_infos]
       steps = sum(i.get('steps', 0) for i in infos)
       diverged = sum(i.get('diverged', 0) for i in infos)
@@ -193,18 +200,54 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       print(_progress(stats, len(candidates) / eval_time, steps / eval_time,
                       extra['wall_time'], left, evaluator.failures),
             flush=True)
+    selected = select(cfg, search, objective, evaluator, extra['elites'])
+    objective.policy(selected['candidate']).save(
+        os.path.join(out_dir, 'best.policy'))
+    extra['wall_time'] = time.time() - start
   finally:
     evaluator.close()
     writer.close()
   result = dict(task=cfg.task.name, algo=cfg.algo.name, seed=cfg.seed,
                 best_value=search.best[1], generations=search.generation,
-                stopped=search.done_reason, wall_time_s=extra['wall_time'],
+                stopped=search.done_reason,
+                selected_generation=selected['generation'],
+                validation_value=selected['value'],
+                wall_time_s=extra['wall_time'],
                 failures=evaluator.failures,
                 policy=os.path.join(out_dir, 'best.policy'))
   with open(os.path.join(out_dir, 'result.json'), 'w') as f:
     json.dump(result, f, indent=1)
   writer.final(result)
   return result
+
+
+def select(cfg, search, objective, evaluator, elites) -> Dict[str, Any]:
+  """The policy to keep: the best of the last generations' champions on a
+  common set of held-out episodes.
+
+  A champion's value comes from one generation's K initial states and
+  command schedules, and an easy draw can crown a mediocre policy; scoring
+  the last `selection.candidates` champions (and the best ever) on the same
+  `selection.episodes` validation episodes picks the robust one.
+  """
+  best, best_value = search.best
+  episodes = cfg.selection.episodes
+  if not episodes or not elites:
+    return dict(candidate=best, generation=None, value=best_value)
+  pool = [(None, best)] + [(g, c) for g, _, c in elites]
+  validation = dataclasses.replace(objective, episodes=episodes)
+  seed = search.generation_seed ^ VALIDATION_SALT
+  values = evaluator.map(validation, [c for _, c in pool], seed)
+  k = int(np.argmax(values))
+  generation = pool[k][0]
+  print(f'selected the champion of generation '
+        f'{"(best ever)" if generation is None else generation} on '
+        f'{episodes} validation episodes: {values[k]:.1f}', flush=True)
+  return dict(candidate=pool[k][1], generation=generation,
+              value=float(values[k]))
+
+
+VALIDATION_SALT = 0x5E1EC7
 
 
 @hydra.main(version_base=None, config_path='../conf', config_name='train')
