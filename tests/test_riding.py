@@ -133,3 +133,25 @@ def test_play_without_rider_fails_clearly(tmp_path):
       capture_output=True, text=True, cwd=tmp_path)
   assert out.returncode != 0
   assert 'rider=adult' in out.stderr
+
+
+def test_play_runs_a_trained_policy_file(tmp_path):
+  """bikestunts-play accepts the policy files bikestunts-train writes."""
+  from bikestunts.policies import LinearPolicy
+  from omegaconf import OmegaConf
+  from hydra import compose, initialize_config_module
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=['task.horizon=50'])
+  (tmp_path / 'run.yaml').write_text(OmegaConf.to_yaml(cfg, resolve=True))
+  # Steers toward the fall: normalized steer rate from roll and roll rate.
+  policy = LinearPolicy(4, 1, weight=np.array([[-1.0, 0.0, -2.0, -0.5]]),
+                        bias=np.zeros(1))
+  policy.save(tmp_path / 'best.policy')
+  out = subprocess.run(
+      [os.path.join(os.path.dirname(sys.executable), 'bikestunts-play'),
+       f'policy={tmp_path / "best.policy"}', 'seed=2'],
+      capture_output=True, text=True, check=True, cwd=tmp_path)
+  summary = json.loads(out.stdout.strip().splitlines()[-1])
+  assert summary['upright_s'] == pytest.approx(0.5)
+  assert summary['max_attach_err_m'] < 0.01

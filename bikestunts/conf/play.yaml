@@ -9,6 +9,8 @@ defaults:
   - override hydra/job_logging: disabled
   - override hydra/hydra_logging: disabled
 
+policy_file: null     # a trained policy (policy=<file> on the command line)
+seed: 0               # initial state of a policy's episode
 duration: 30.0        # s of simulated time
 speed: 4.0           # initial (and balance_pd target) forward speed, m/s
 kick_roll_rate: 0.2   # initial roll rate, rad/s (a push to recover from)

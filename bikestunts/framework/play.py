@@ -1,10 +1,15 @@
-"""`bikestunts-play`: ride one episode with a controller, optionally on video.
+"""`bikestunts-play`: ride one episode, optionally on video.
 
     bikestunts-play controller=balance_pd bike=road
     bikestunts-play controller=balance_pd bike=bmx video=bmx.mp4 duration=10
+    bikestunts-play policy=outputs/balance_steer/neat/seed_0/best.policy \
+        video=learned.mp4
 
-The last line printed is a JSON summary with at least `upright_s`,
-`mean_speed` and `max_attach_err_m`.
+With a hand-written `controller` it rides from a rolling start; with a
+trained `policy` it runs one episode of the policy's task (from the run.yaml
+beside it) through the same loop the search used. The last line printed is
+a JSON summary with at least `upright_s`, `mean_speed` and
+`max_attach_err_m`.
 """
 
 from __future__ import annotations
@@ -13,6 +18,7 @@ import dataclasses
 import json
 import math
 import os
+import sys
 from typing import Any, Callable, Optional
 
 import hydra
@@ -93,8 +99,67 @@ def ride(physics: physics_lib.BikePhysics,
       video_frames=0 if recorder is None else recorder.frames)
 
 
+class _Recording:
+  """Wraps a policy to measure and film the episode the task runs."""
+
+  def __init__(self, policy, task, physics, recorder):
+    self.policy, self.task, self.physics = policy, task, physics
+    self.recorder = recorder
+    self.speeds, self.attach, self.rolls = [], [], []
+
+  def reset(self):
+    if hasattr(self.policy, 'reset'):
+      self.policy.reset()
+
+  def act(self, t, obs):
+    if self.task.steps:  # measure the state the last action produced
+      self.speeds.append(self.physics.forward_speed())
+      self.attach.append(self.task.control.attachment_error())
+      self.rolls.append(abs(self.physics.roll()))
+      if self.recorder is not None:
+        self.recorder.maybe_capture(self.physics)
+    return self.policy.act(t, obs)
+
+
+def run_policy(cfg: DictConfig) -> RideResult:
+  """One episode of a trained policy on its task (run.yaml beside it)."""
+  from omegaconf import OmegaConf  # pylint: disable=import-outside-toplevel
+  from bikestunts import policies  # pylint: disable=import-outside-toplevel
+  from bikestunts.framework import rollout  # pylint: disable=import-outside-toplevel
+  path = os.path.abspath(os.path.expanduser(cfg.policy_file))
+  run_yaml = os.path.join(os.path.dirname(path), 'run.yaml')
+  if not os.path.exists(run_yaml):
+    raise ValueError(f'no run.yaml beside {path}: play a policy written by '
+                     'bikestunts-train')
+  run_cfg = OmegaConf.to_container(OmegaConf.load(run_yaml), resolve=True)
+  task, physics = rollout.build(run_cfg, decorate=cfg.video is not None)
+  recorder = None
+  if cfg.video:
+    recorder = render.VideoRecorder(
+        os.path.abspath(os.path.expanduser(cfg.video)), fps=cfg.video_fps,
+        width=cfg.video_width, height=cfg.video_height)
+  player = _Recording(policies.load(path), task, physics, recorder)
+  try:
+    episode = rollout.run_episode(task, physics, player, int(cfg.seed))
+  finally:
+    if recorder is not None:
+      recorder.close()
+  dt = task.spec.control_dt
+  speeds = player.speeds or [physics.forward_speed()]
+  settled = speeds[int(1.0 / dt):] or speeds
+  return RideResult(
+      upright_s=(episode.steps - (1 if episode.fallen else 0)) * dt,
+      fell=episode.fallen, mean_speed=float(np.mean(speeds)),
+      min_speed=float(np.min(settled)), max_speed=float(np.max(settled)),
+      max_attach_err_m=float(np.max(player.attach or [0.0])),
+      max_abs_roll=float(np.max(player.rolls or [abs(physics.roll())])),
+      video_frames=0 if recorder is None else recorder.frames)
+
+
 def run(cfg: DictConfig) -> RideResult:
   """Builds the scene and controller from a composed config and rides."""
+  if cfg.policy_file:
+    return run_policy(cfg)
   if cfg.rider.kind == 'none':
     raise ValueError('bikestunts-play needs a rider: use rider=adult')
   scene = scene_lib.build(cfg.bike, cfg.terrain, rider=cfg.rider, sim=cfg.sim,
@@ -120,16 +185,22 @@ def run(cfg: DictConfig) -> RideResult:
 @hydra.main(version_base=None, config_path='../conf', config_name='play')
 def _main(cfg: DictConfig) -> None:
   result = run(cfg)
-  summary = dict(bike=cfg.bike.name, terrain=cfg.terrain.name,
+  driver = (dict(policy=os.path.abspath(os.path.expanduser(cfg.policy_file)))
+            if cfg.policy_file else
+            dict(bike=cfg.bike.name, terrain=cfg.terrain.name,
                  controller=cfg.controller._target_.rsplit('.', 1)[-1],
-                 duration=cfg.duration, **dataclasses.asdict(result))
+                 duration=cfg.duration))
+  summary = dict(**driver, **dataclasses.asdict(result))
   if cfg.video:
     summary['video'] = os.path.abspath(os.path.expanduser(cfg.video))
   print(json.dumps(summary))
 
 
 def main() -> None:
-  """Console entry point."""
+  """Console entry point; `policy=<file>` (as in bikestunts-eval) is passed
+  on as `policy_file`, since `policy` is also a config group's name."""
+  sys.argv = [('policy_file=' + a[len('policy='):]) if a.startswith('policy=')
+              else a for a in sys.argv]
   _main()  # pylint: disable=no-value-for-parameter
 
 
