@@ -1,7 +1,6 @@
 """The rider controls the bicycle through its body: stand checks and rides."""
 
 import json
-import math
 import os
 import subprocess
 import sys

@@ -11,7 +11,6 @@ from bikestunts.framework import rewards as rewards_lib
 from bikestunts.framework import rollout
 from bikestunts.framework import spec_utils
 from bikestunts.framework import states as states_lib
-from bikestunts.tasks import base as task_lib
 
 # Table 3 of the paper, in our names (docs/mdp.md maps them to symbols).
 TABLE_3 = {

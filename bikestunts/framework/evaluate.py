@@ -16,7 +16,7 @@ import os
 import sys
 from concurrent import futures
 import multiprocessing
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 from omegaconf import OmegaConf

@@ -14,7 +14,7 @@ steer modes (plus the neutral forward-speed mode and the stiff contact modes).
 from __future__ import annotations
 
 import dataclasses
-from typing import Dict, Optional
+from typing import Optional
 
 import mujoco
 import numpy as np
@@ -147,7 +147,6 @@ def rolling_modes(physics: physics_lib.BikePhysics, speed: float,
   """
   settle_rolling(physics, speed, settle_time)
   lam, vecs = reduced_eigenvalues(physics)
-  nv = physics.model.nv
   dof = physics.model.jnt_dofadr[physics.root_joint_id()]
   # Reduced coordinates: positions z, roll, pitch, steer; then velocities.
   roll_pos, steer_pos = 1, 3

@@ -16,10 +16,9 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
 import os
 import sys
-from typing import Any, Callable, Optional
+from typing import Callable, Optional
 
 import hydra
 import numpy as np

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Callable, Dict, List, Mapping, Sequence
+from typing import Any, List, Mapping, Sequence
 
 from bikestunts.framework import states as states_lib
 

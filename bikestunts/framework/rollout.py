@@ -8,7 +8,7 @@ skips dm_env's TimeStep and observation dictionaries.
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Dict, Mapping, Optional, Sequence
+from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
 from dm_control.rl import control

@@ -10,10 +10,9 @@ the hparams plugin.
 
 from __future__ import annotations
 
-import io
 import os
 import tempfile
-from typing import Any, Dict, Optional, Sequence
+from typing import Any, Dict, Sequence
 
 import numpy as np
 from omegaconf import OmegaConf

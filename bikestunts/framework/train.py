@@ -17,12 +17,9 @@ from __future__ import annotations
 import dataclasses
 import functools
 import json
-import logging
-import math
 import os
-import sys
 import time
-from typing import Any, Dict, Mapping, Optional
+from typing import Any, Dict, Optional
 
 import hydra
 import numpy as np
@@ -33,8 +30,6 @@ from bikestunts import policies
 from bikestunts.framework import checkpoint
 from bikestunts.framework import rollout
 from bikestunts.framework import tensorboard as tb_lib
-
-log = logging.getLogger(__name__)
 
 NEAT_ALGOS = ('neat_search',)
 FIXED_SIZE_FAMILIES = ('spline', 'mlp', 'linear', 'composite')
