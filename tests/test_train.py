@@ -42,6 +42,13 @@ def test_train_writes_policy_tensorboard_and_checkpoint(tmp_path):
   for key in ('success_rate', 'mean_return', 'mean_upright_s'):
     assert key in summary
   assert summary['episodes'] == 3
+  # Overrides on the run's config: a value and a whole group.
+  evaluation = subprocess.run(
+      [os.path.join(BIN, 'bikestunts-eval'), f'policy={out}/best.policy',
+       'episodes=2', 'workers=1', 'task.horizon=30', 'terrain=bumpy'],
+      capture_output=True, text=True, check=True)
+  summary = json.loads(evaluation.stdout.strip().splitlines()[-1])
+  assert summary['terrain'] == 'bumpy' and summary['mean_upright_s'] <= 0.3
 
 
 @pytest.mark.parametrize('overrides,message', [

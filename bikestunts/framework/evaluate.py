@@ -19,6 +19,7 @@ import multiprocessing
 from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
+import yaml
 from omegaconf import OmegaConf
 
 from bikestunts import policies
@@ -117,8 +118,8 @@ def _with_group_overrides(cfg, overrides):
     if '.' not in key and key in ('bike', 'terrain', 'rider'):
       cfg[key] = spec_utils.load_config(key, value)
     else:
-      OmegaConf.update(cfg, key, OmegaConf.create({'v': value}).v if value
-                       else value, merge=False)
+      OmegaConf.update(cfg, key, yaml.safe_load(value) if value else None,
+                       merge=False)
   return cfg
 
 
