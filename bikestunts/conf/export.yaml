@@ -1,4 +1,4 @@
-# bikestunts-export bike=<name> terrain=<name> rider=none out=<file.xml>
+# bikestunts-export bike=<name> terrain=<name> rider=<none|adult> out=<file.xml>
 # Writes the composed scene as one standalone MJCF file.
 defaults:
   - bike: road
