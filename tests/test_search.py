@@ -428,7 +428,7 @@ def test_configs_instantiate():
   for name in ('neat', 'neat_fixed'):
     cfg = _compose('algo', name)
     assert cfg.pop_size == 90 and cfg.generations == 50
-    assert cfg.survival_threshold == 0.2 and cfg.patience is None
+    assert cfg.survival_threshold == 0.2 and cfg.patience == 3
     assert cfg.structural_mutation == (name == 'neat')
   cma_cfg = _compose('algo', 'cma')
   assert cma_cfg.pop_size == 90 and cma_cfg.generations == 50
