@@ -15,93 +15,14 @@ import pytest
 from bikestunts.framework import checkpoint
 from bikestunts.framework import evaluators
 from bikestunts.framework import search
+from bikestunts.policies import neat as neat_policy
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
 
-_MINIMAL_NEAT = """\
-[NEAT]
-fitness_criterion     = max
-fitness_threshold     = 1e30
-no_fitness_termination = True
-pop_size              = {pop_size}
-reset_on_extinction   = True
-
-[DefaultGenome]
-num_inputs            = 2
-num_outputs           = 1
-num_hidden            = 0
-feed_forward          = True
-initial_connection    = full_direct
-compatibility_disjoint_coefficient = 1.0
-compatibility_weight_coefficient   = 0.5
-conn_add_prob         = {add}
-conn_delete_prob      = 0.0
-node_add_prob         = {add}
-node_delete_prob      = 0.0
-activation_default    = sigmoid
-activation_options    = sigmoid
-activation_mutate_rate = 0.0
-aggregation_default   = sum
-aggregation_options   = sum
-aggregation_mutate_rate = 0.0
-bias_init_mean        = 0.0
-bias_init_stdev       = 1.0
-bias_max_value        = 30.0
-bias_min_value        = -30.0
-bias_mutate_power     = 0.5
-bias_mutate_rate      = 0.7
-bias_replace_rate     = 0.1
-response_init_mean    = 1.0
-response_init_stdev   = 0.0
-response_max_value    = 1.0
-response_min_value    = 1.0
-response_mutate_power = 0.0
-response_mutate_rate  = 0.0
-response_replace_rate = 0.0
-weight_init_mean      = 0.0
-weight_init_stdev     = 1.0
-weight_max_value      = 30
-weight_min_value      = -30
-weight_mutate_power   = 0.5
-weight_mutate_rate    = 0.8
-weight_replace_rate   = 0.1
-enabled_default       = True
-enabled_mutate_rate   = 0.0
-
-[DefaultSpeciesSet]
-compatibility_threshold = 3.0
-
-[DefaultStagnation]
-species_fitness_func  = max
-max_stagnation        = 15
-species_elitism       = 1
-
-[DefaultReproduction]
-elitism               = 1
-survival_threshold    = 0.2
-min_species_size      = 2
-"""
-
-
 def neat_config(structural_mutation=True, pop_size=20):
-  """make_neat_config(2, 1) if available, else an equivalent minimal one."""
-  try:
-    from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
-  except ImportError:
-    neat_policy = None
-  if neat_policy is not None and hasattr(neat_policy, 'make_neat_config'):
-    return neat_policy.make_neat_config(
-        2, 1, pop_size=pop_size, structural_mutation=structural_mutation)
-  path = os.path.join(os.environ.get('TMPDIR', '/tmp'),
-                      f'bikestunts-test-neat-{os.getpid()}.ini')
-  with open(path, 'w') as f:
-    f.write(_MINIMAL_NEAT.format(pop_size=pop_size,
-                                 add=0.2 if structural_mutation else 0.0))
-  try:
-    return neat.Config(neat.DefaultGenome, neat.DefaultReproduction,
-                       neat.DefaultSpeciesSet, neat.DefaultStagnation, path)
-  finally:
-    os.remove(path)
+  """The project's NEAT config for 2 inputs and 1 output."""
+  return neat_policy.make_neat_config(
+      2, 1, pop_size=pop_size, structural_mutation=structural_mutation)
 
 
 # Toy objectives (module level so worker processes can unpickle them).
