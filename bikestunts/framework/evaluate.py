@@ -39,9 +39,7 @@ def _episodes(cfg_json: str, policy_path: str, seeds: Sequence[int]):
     e = rollout.run_episode(task, physics, policy, seed)
     out.append(dict(ret=e.ret, steps=e.steps, success=e.success,
                     fallen=e.fallen, diverged=e.diverged,
-                    upright_s=e.steps * task.spec.control_dt
-                    if not (e.fallen or e.diverged) else
-                    (e.steps - 1) * task.spec.control_dt,
+                    upright_s=e.upright_s,
                     **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()}))
   return out
 

@@ -87,11 +87,16 @@ def ride(physics: physics_lib.BikePhysics,
     if rolls[-1] > fall_roll or not np.isfinite(physics.data.qpos).all():
       fell = True
       break
+  return _summary(round((len(speeds) - fell) * control_dt, 6), fell, speeds,
+                  attach, rolls, control_dt, recorder)
+
+
+def _summary(upright_s, fell, speeds, attach, rolls, control_dt,
+             recorder) -> RideResult:
+  """A `RideResult` from per-control-step measurements."""
   settled = speeds[int(1.0 / control_dt):] or speeds
   return RideResult(
-      upright_s=round(len(speeds) * control_dt if not fell else
-                      (len(speeds) - 1) * control_dt, 6),
-      fell=fell, mean_speed=float(np.mean(speeds)),
+      upright_s=upright_s, fell=fell, mean_speed=float(np.mean(speeds)),
       min_speed=float(np.min(settled)), max_speed=float(np.max(settled)),
       max_attach_err_m=float(np.max(attach)),
       max_abs_roll=float(np.max(rolls)),
@@ -143,16 +148,11 @@ def run_policy(cfg: DictConfig) -> RideResult:
   finally:
     if recorder is not None:
       recorder.close()
-  dt = task.spec.control_dt
-  speeds = player.speeds or [physics.forward_speed()]
-  settled = speeds[int(1.0 / dt):] or speeds
-  return RideResult(
-      upright_s=(episode.steps - (1 if episode.fallen else 0)) * dt,
-      fell=episode.fallen, mean_speed=float(np.mean(speeds)),
-      min_speed=float(np.min(settled)), max_speed=float(np.max(settled)),
-      max_attach_err_m=float(np.max(player.attach or [0.0])),
-      max_abs_roll=float(np.max(player.rolls or [abs(physics.roll())])),
-      video_frames=0 if recorder is None else recorder.frames)
+  return _summary(episode.upright_s, episode.fallen,
+                  player.speeds or [physics.forward_speed()],
+                  player.attach or [0.0],
+                  player.rolls or [abs(physics.roll())],
+                  task.spec.control_dt, recorder)
 
 
 def run(cfg: DictConfig) -> RideResult:

@@ -143,7 +143,7 @@ def _rz_cols(a):
   return ((c, s, 0.0), (-s, c, 0.0), (0.0, 0.0, 1.0))
 
 
-def _relative_joints(parent, child, signs):
+def relative_joints(parent, child, signs=(1.0, 1.0, 1.0)):
   """Angles of three hinges (axes ±y, ±x, ±z, in order) turning the parent
   frame into the child frame.
 
@@ -473,7 +473,7 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
   pel = _vec(p_pel)
   phi, psi, chi = _vec(target.torso)
   r_torso = _matmul(_matmul(_ry_cols(phi), _rx_cols(psi)), _rz_cols(chi))
-  q = _relative_joints(r_pel, r_torso, _PELVIS_SIGNS)
+  q = relative_joints(r_pel, r_torso, _PELVIS_SIGNS)
   joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
                 pelvis_transverse=q[2])
   point_names, point_values = [], []
@@ -502,7 +502,7 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
       f = _direction(elbow, grip) if ok else u
       r_ua = _limb_frame(u, f, 1.0, r_torso[0])
       e = math.atan2(_dot(f, r_ua[0]), -_dot(f, r_ua[2]))
-      q = _relative_joints(r_torso, r_ua, arm_signs)
+      q = relative_joints(r_torso, r_ua, arm_signs)
       point_names += pnames[1:3]
       point_values += (elbow, _add(elbow, _scale(l2, f)))
     else:  # no handlebar: arms hang
@@ -521,7 +521,7 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
         break
       pitch += excess
     r_th, kn, ank, knee, ankle, ok = chain
-    q_hip = _relative_joints(r_pel, r_th, leg_signs)
+    q_hip = relative_joints(r_pel, r_th, leg_signs)
     reachable &= ok
     joints.update(zip(names, (0.0, 0.0, 0.0, 0.0, q[0], q[1], q[2], e)
                       + q_hip + (kn, ank)))

@@ -29,6 +29,8 @@ class Episode:
     diverged: Whether the simulation went unstable (NaN or MuJoCo warning).
     success: Whether the task's success criteria were met.
     mean_abs: Episode mean |state| for the success criteria' states.
+    upright_s: Time up before the fall or divergence (the whole episode if
+      neither happened), s.
   """
   ret: float
   steps: int
@@ -36,6 +38,7 @@ class Episode:
   diverged: bool
   success: bool
   mean_abs: Dict[str, float]
+  upright_s: float
 
 
 def substeps(physics: physics_lib.BikePhysics, task: task_lib.BikeTask) -> int:
@@ -75,7 +78,9 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
     total = task.spec.failed_return
   return Episode(ret=float(total), steps=task.steps, fallen=task.fallen,
                  diverged=task.diverged, success=task.succeeded(),
-                 mean_abs=task.mean_abs())
+                 mean_abs=task.mean_abs(),
+                 upright_s=(task.steps - (task.fallen or task.diverged))
+                 * task.spec.control_dt)
 
 
 def episode_seeds(generation_seed: int, count: int) -> list:

@@ -10,13 +10,13 @@ directions instead (docs/mdp.md maps each name to the paper's symbol).
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import Callable, Dict, Optional
 
 import mujoco
 import numpy as np
 
 from bikestunts.framework import physics as physics_lib
+from bikestunts.framework import pose as pose_lib
 
 P = physics_lib.P
 R = 'rider/'
@@ -76,12 +76,10 @@ def _pelvis_offset(physics, ctx: Context) -> np.ndarray:
 
 def torso_angles(physics) -> np.ndarray:
   """Torso orientation in the bicycle frame as (φ, ψ, χ), R = Ry Rx Rz."""
-  rel = _frame_rotation(physics).T @ physics.named.data.xmat[
-      R + 'torso'].reshape(3, 3)
-  psi = math.asin(float(np.clip(-rel[1, 2], -1.0, 1.0)))
-  phi = math.atan2(rel[0, 2], rel[2, 2])
-  chi = math.atan2(rel[1, 0], rel[1, 1])
-  return np.array([phi, psi, chi])
+  # Rows of a transposed xmat are the body's axes in world coordinates.
+  torso = physics.named.data.xmat[R + 'torso'].reshape(3, 3)
+  return np.array(pose_lib.relative_joints(_frame_rotation(physics).T,
+                                           torso.T))
 
 
 def _torso_rates(physics) -> np.ndarray:
