@@ -23,6 +23,22 @@ from bikestunts.framework import scene as scene_lib
 P = scene_lib.BIKE_PREFIX
 
 
+def free_joint_id(model, prefix: str, what: str) -> int:
+  """Id of the first free joint whose name starts with `prefix`.
+
+  dm_control names a free joint added to an attachment frame
+  '<model>/<name>/', so attached models are found by their prefix.
+
+  Raises:
+    ValueError: naming `what` if there is none.
+  """
+  for j in range(model.njnt):
+    if (model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
+        and model.id2name(j, 'joint').startswith(prefix)):
+      return j
+  raise ValueError(f'the scene has no free joint on {what}')
+
+
 class BikePhysics(mjcf.Physics):
   """Physics of a scene holding one cycle (prefix ``bike/``)."""
 
@@ -147,11 +163,9 @@ class BikePhysics(mjcf.Physics):
   # ---- root ----------------------------------------------------------------
   def root_joint_id(self) -> int:
     """Id of the cycle's free joint."""
-    for j in range(self.model.njnt):
-      if (self.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
-          and self.model.id2name(j, 'joint').startswith(P)):
-        return j
-    raise ValueError('the scene has no free joint on the cycle')
+    if 'root' not in self._ix:
+      self._ix['root'] = free_joint_id(self.model, P, 'the cycle')
+    return self._ix['root']
 
   def root_qpos(self) -> np.ndarray:
     """Free joint position (xyz, quaternion wxyz), a writable view."""

@@ -29,6 +29,7 @@ from typing import Any, Mapping, Optional
 import numpy as np
 from dm_control import mjcf
 
+from bikestunts.framework import physics as physics_lib
 from bikestunts.framework import spec_utils
 
 # Rider geoms touch the terrain (contype 1, conaffinity 3) and nothing else:
@@ -515,11 +516,7 @@ def attach(root: mjcf.RootElement, bike_model: mjcf.RootElement,
 
 def root_joint_id(physics, prefix: str = 'rider/') -> int:
   """Id of the rider's free joint (dm_control names it 'rider/root/')."""
-  model = physics.model
-  for j in range(model.njnt):
-    if model.jnt_type[j] == 0 and model.id2name(j, 'joint').startswith(prefix):
-      return j
-  raise ValueError('the scene has no rider')
+  return physics_lib.free_joint_id(physics.model, prefix, 'a rider')
 
 
 def set_pose(physics, pose, steer: float = 0.0, crank: float = 0.0,

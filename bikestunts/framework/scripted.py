@@ -39,6 +39,15 @@ def make_physics(bike: str = 'bmx', terrain: str = 'flat',
   return physics_lib.BikePhysics.from_scene(scene)
 
 
+def _start(physics_or_bike, speed):
+  """(physics, RiderControl), the rider riding at `speed` from a reset."""
+  physics = _physics(physics_or_bike)
+  physics.reset()
+  control = rc.RiderControl(physics)
+  rc.start_riding(physics, speed)
+  return physics, control
+
+
 def _physics(physics_or_bike: PhysicsOrBike) -> physics_lib.BikePhysics:
   if isinstance(physics_or_bike, str):
     return make_physics(physics_or_bike)
@@ -128,10 +137,7 @@ def front_wheel_lift(physics_or_bike: PhysicsOrBike = 'bmx',
   Returns:
     A `LiftResult`.
   """
-  physics = _physics(physics_or_bike)
-  physics.reset()
-  control = rc.RiderControl(physics)
-  rc.start_riding(physics, speed)
+  physics, control = _start(physics_or_bike, speed)
   dt = control.control_dt
   n_settle = int(round(settle / dt))
   n_motion = int(round(lean_time / dt))
@@ -212,10 +218,7 @@ def twist_yaw(physics_or_bike: PhysicsOrBike = 'unicycle', twist: float = 0.3,
   Returns:
     A `TwistResult`.
   """
-  physics = _physics(physics_or_bike)
-  physics.reset()
-  control = rc.RiderControl(physics)
-  rc.start_riding(physics, speed)
+  physics, control = _start(physics_or_bike, speed)
   dt = control.control_dt
   n_settle = int(round(settle / dt))
   n_total = n_settle + int(round(window / dt))
