@@ -14,6 +14,7 @@ z up, origin at the rear contact point). Pure numpy, no MuJoCo.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Dict, Mapping, Optional
 
@@ -462,35 +463,53 @@ def _leg_chain(hip, pedal, plane, ball, thigh, shank, foot_pitch):
   return r_th, kn, ank, knee, ankle, ok
 
 
+@functools.lru_cache(maxsize=64)
+def _trunk(lumbar, shoulder_offset, hip_offset, pelvis, torso, pelvis_pitch):
+  """The pelvis and torso part of a solve, for hashable float tuples.
+
+  Returns (pelvis rotation, torso rotation, the three pelvis joint angles,
+  (left, right) shoulders, (left, right) hips, pelvis quaternion). It
+  depends only on the pelvis and torso targets, which most tasks hold
+  still, so it is cached (same inputs, same floats).
+  """
+  r_pel = _ry_cols(pelvis_pitch)
+  phi, psi, chi = torso
+  r_torso = _matmul(_matmul(_ry_cols(phi), _rx_cols(psi)), _rz_cols(chi))
+  p_torso = _add(pelvis, _mul(r_pel, lumbar))
+  sx, sy, sz = shoulder_offset
+  hx, hy, hz = hip_offset
+  shoulders = tuple(_add(p_torso, _mul(r_torso, (sx, sgn * sy, sz)))
+                    for sgn in (1.0, -1.0))
+  hips = tuple(_add(pelvis, _mul(r_pel, (hx, sgn * hy, hz)))
+               for sgn in (1.0, -1.0))
+  quat = tuple(_quat(r_pel).tolist())
+  return (r_pel, r_torso, relative_joints(r_pel, r_torso, _PELVIS_SIGNS),
+          shoulders, hips, quat)
+
+
 def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
           target: PoseTarget) -> Pose:
   """Joint targets that put hands on grips and feet on pedals."""
   # Python floats throughout: numpy scalars would make every operation slow.
   steer, crank = float(target.steer), float(target.crank)
   elbow_out, knee_out = float(target.elbow_out), float(target.knee_out)
-  r_pel = _ry_cols(float(target.pelvis_pitch))
   p_pel = np.asarray(target.pelvis, float)
-  pel = _vec(p_pel)
-  phi, psi, chi = _vec(target.torso)
-  r_torso = _matmul(_matmul(_ry_cols(phi), _rx_cols(psi)), _rz_cols(chi))
-  q = relative_joints(r_pel, r_torso, _PELVIS_SIGNS)
+  r_pel, r_torso, q, shoulders, hips, quat = _trunk(
+      _vec(geo.lumbar), _vec(geo.sc_joint + geo.clavicle), _vec(geo.hip),
+      _vec(p_pel), _vec(target.torso), float(target.pelvis_pitch))
   joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
                 pelvis_transverse=q[2])
   point_names, point_values = [], []
   reachable = True
-  p_torso = _add(pel, _mul(r_pel, _vec(geo.lumbar)))
-  sc_joint, clavicle, hip_offset = (_vec(geo.sc_joint), _vec(geo.clavicle),
-                                    _vec(geo.hip))
   ball, thigh, shank = _vec(geo.ball), float(geo.thigh), float(geo.shank)
   upper_arm, l2 = float(geo.upper_arm), float(geo.forearm + geo.grip)
   grips = bike._grips(steer)
   pedals = bike._pedals(crank, steer)
   lo, hi = _ANKLE_RANGE
+  pitch0 = float(target.foot_pitch)
   for k, (side, sgn, arm_signs, leg_signs, names, pnames) in enumerate(_SIDES):
     # ---- arm: scapula fixed at 0, wrist straight.
-    shoulder = _add(p_torso, _mul(r_torso, (
-        sc_joint[0] + clavicle[0], sgn * sc_joint[1] + sgn * clavicle[1],
-        sc_joint[2] + clavicle[2])))
+    shoulder = shoulders[k]
     point_names.append(pnames[0])
     point_values.append(shoulder)
     if grips is not None:
@@ -509,11 +528,10 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
       q, e = (0.0, 0.0, 0.0), 0.0
     # ---- leg: the foot keeps its pitch in the leg plane, or pitches further
     # (toe down or up) when the ankle would leave its range.
-    hip = _add(pel, _mul(r_pel, (hip_offset[0], sgn * hip_offset[1],
-                                 hip_offset[2])))
+    hip = hips[k]
     pedal = pedals[k]
-    pitch = float(target.foot_pitch)
     plane = _leg_plane(hip, pedal, knee_out, sgn)
+    pitch = pitch0
     for _ in range(20):
       chain = _leg_chain(hip, pedal, plane, ball, thigh, shank, pitch)
       excess = chain[2] - _clip(chain[2], lo, hi)
@@ -527,7 +545,7 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
                       + q_hip + (kn, ank)))
     point_names += pnames[3:]
     point_values += (hip, knee, ankle, pedal)
-  return Pose(joints=joints, pelvis_pos=p_pel, pelvis_quat=_quat(r_pel),
+  return Pose(joints=joints, pelvis_pos=p_pel, pelvis_quat=np.array(quat),
               reachable=bool(reachable),
               points=_Points(point_names, point_values))
 

@@ -103,12 +103,14 @@ class RiderControl:
     self._velocity_lead = np.where(legs, kv / kp, 0.0)
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
+    self._brakes: Optional[tuple] = None  # last (front, rear) written
     self.last_pose: Optional[pose_lib.Pose] = None
 
   def reset(self) -> None:
     """Forgets the previous targets (call after moving the state by hand)."""
     self._previous = None
     self._crank_ref = None
+    self._brakes = None
 
   def driven_wheel_speed(self) -> float:
     """Linear speed of the driven wheel (spin x radius), m/s."""
@@ -156,9 +158,12 @@ class RiderControl:
             else (q - self._previous) / self.control_dt)
     self._previous = q
     physics.data.ctrl[self._ctrl_ids] = q + self._velocity_lead * rate
-    if self.has_handlebar:
-      physics.set_brake('front', command.front_brake)
-    physics.set_brake('rear', command.rear_brake)
+    brakes = (command.front_brake, command.rear_brake)
+    if brakes != self._brakes:  # most steps leave them as they are
+      if self.has_handlebar:
+        physics.set_brake('front', command.front_brake)
+      physics.set_brake('rear', command.rear_brake)
+      self._brakes = brakes
     if command.seated is not None:
       physics.data.eq_active[self._seat_weld] = int(command.seated)
     self.last_pose = pose
