@@ -19,10 +19,12 @@ from bikestunts.policies import neat as neat_policy
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
 
-def neat_config(structural_mutation=True, pop_size=20):
-  """The project's NEAT config for 2 inputs and 1 output."""
+def neat_config(structural_mutation=True, pop_size=20, bias=True):
+  """The project's NEAT config for 2 inputs and 1 output (AND needs a
+  bias: without one σ(0) = 0.5 at (0, 0))."""
   return neat_policy.make_neat_config(
-      2, 1, pop_size=pop_size, structural_mutation=structural_mutation)
+      2, 1, pop_size=pop_size, structural_mutation=structural_mutation,
+      bias=bias)
 
 
 # Toy objectives (module level so worker processes can unpickle them).
@@ -120,6 +122,14 @@ def test_neat_learns_and():
   assert and_fitness(genome, 0) == pytest.approx(value)
   assert all(st.species >= 1 for st in stats)
   assert stats[-1].best_enabled_connections >= 1
+
+
+def test_neat_bias_off_by_default_stays_zero():
+  s = search.NeatSearch(neat_policy.make_neat_config(2, 1, pop_size=10),
+                        seed=0, generations=3)
+  run(s, and_fitness, evaluators.SerialEvaluator())
+  biases = [n.bias for c in s.ask() for n in c.genome.nodes.values()]
+  assert biases and all(b == 0.0 for b in biases)
 
 
 def test_neat_ask_is_the_told_population():
@@ -253,6 +263,23 @@ def test_patience_stops_early(algorithm):
   assert s.done_reason == 'patience'
   assert len(stats) == 4  # Gen 0 improves on -inf, then 3 without.
   assert [st.improved for st in stats] == [True, False, False, False]
+
+
+def test_validated_values_decide_best_ever_and_patience():
+  # A generation's own best (here rising every generation, as an easier draw
+  # would) must not count: the validation values decide.
+  s = search.CmaSearch(np.zeros(2), 0.3, seed=0, pop_size=4, generations=50,
+                       patience=2)
+  told, offered = [], []
+  for generation, validation in enumerate([5.0, 7.0, 6.0, 7.0]):
+    offered.append(np.array(s.ask()[1]))
+    stats = s.tell(np.arange(4.0) + 10 * generation, (1, validation))
+    told.append((stats.improved, stats.best_ever, stats.validation))
+  assert told == [(True, 5.0, 5.0), (True, 7.0, 7.0), (False, 7.0, 6.0),
+                  (False, 7.0, 7.0)]
+  assert s.done_reason == 'patience'
+  np.testing.assert_array_equal(s.best[0], offered[1])  # not the argmax
+  assert s.best[1] == 7.0
 
 
 def test_generation_limit():

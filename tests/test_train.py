@@ -92,5 +92,4 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
   result = _result(killed)
   assert result['best_value'] == expected['best_value']
   assert result['generations'] == expected['generations']
-  assert result['validation_value'] == expected['validation_value']
-  assert result['selected_generation'] == expected['selected_generation']
+  assert result['best_generation'] == expected['best_generation']

@@ -17,9 +17,9 @@ defaults:
 seed: 0
 resume: false       # continue a killed run in the same output folder
 
-selection:          # which policy is kept as best.policy at the end
-  candidates: 5     # champions of the last generations re-scored (0: best ever)
-  episodes: 6       # held-out validation episodes each
+validation:         # each generation's best, re-scored on the run's own
+  candidates: 2     # fixed episodes, decide best-ever, patience, best.policy
+  episodes: 6       # validation episodes (0: use each generation's values)
 
 sim:                # scene.SimOptions
   timestep: 0.002

@@ -54,6 +54,7 @@ class GenerationStats:
   best_ever_candidate: typing.Any = dataclasses.field(repr=False,
                                                       default=None)
   improved: bool = False
+  validation: typing.Optional[float] = None
   species: typing.Optional[int] = None
   best_hidden_nodes: typing.Optional[int] = None
   best_enabled_connections: typing.Optional[int] = None
@@ -67,6 +68,10 @@ class GenerationStats:
 
 class Search:
   """Base class: generation bookkeeping, best-ever tracking and patience.
+
+  The best ever is the candidate with the highest value so far: its own
+  value, or, when `tell` gets one, its value on common validation episodes
+  (the same for every generation, so that generations compare fairly).
 
   Args:
     seed: run seed.
@@ -115,11 +120,16 @@ class Search:
       self._asked = self._ask()
     return self._asked
 
-  def tell(self, values):
+  def tell(self, values, validated=None):
     """Records the values of the asked candidates and advances a generation.
 
     Args:
       values: finite floats (to maximize), in the order of `ask()`.
+      validated: optional (index, value): the candidate this generation
+        offers as its best, chosen on common validation episodes, and its
+        validation value. Best-ever and patience then use validation values
+        (each generation's own episodes differ, and an easy draw would crown
+        a mediocre candidate); None uses the generation's best own value.
 
     Returns:
       GenerationStats of the told generation.
@@ -133,11 +143,13 @@ class Search:
       raise ValueError('non-finite values; map failures to a finite '
                        'failed_value (the evaluators do)')
     index = int(np.argmax(values))  # First of equals: deterministic.
-    improved = bool(values[index] > self.best_value)
-    snapshot = self._snapshot(candidates[index]) if improved else None
+    offered, offered_value = (index, values[index]) if validated is None else (
+        int(validated[0]), float(validated[1]))
+    improved = bool(offered_value > self.best_value)
+    snapshot = self._snapshot(candidates[offered]) if improved else None
     extra = self._tell(candidates, values, index)
     if improved:
-      self.best_value = float(values[index])
+      self.best_value = float(offered_value)
       self.best_candidate = snapshot
       self.since_improvement = 0
     else:
@@ -147,7 +159,9 @@ class Search:
         mean=float(values.mean()), median=float(np.median(values)),
         std=float(values.std()), min=float(values.min()),
         max=float(values.max()), best_ever=self.best_value,
-        best_ever_candidate=self.best_candidate, improved=improved, **extra)
+        best_ever_candidate=self.best_candidate, improved=improved,
+        validation=None if validated is None else float(offered_value),
+        **extra)
     self.history.append(stats.scalars())
     self.generation += 1
     self._asked = None

@@ -69,6 +69,8 @@ class RunWriter:
     g, w = stats.generation, self.writer
     for key in ('best', 'mean', 'median', 'std', 'min', 'max', 'best_ever'):
       w.add_scalar(f'value/{key}', getattr(stats, key), g)
+    if stats.validation is not None:
+      w.add_scalar('value/validation', stats.validation, g)
     w.add_histogram('value/distribution', np.asarray(values), g)
     for key, tag in (('species', 'network/species'),
                      ('best_hidden_nodes', 'network/hidden_nodes'),

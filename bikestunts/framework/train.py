@@ -8,8 +8,9 @@ Each run writes to outputs/<task>/<algo>/seed_<n>/ (multiruns to
 multirun/<date>/<task>/<algo>/seed_<n>/): `tb/` (TensorBoard), `best.policy`,
 `run.yaml` (the composed config, read by bikestunts-eval), `checkpoint.pkl`
 (every generation; `resume=true` continues exactly) and `result.json`.
-At the end the last generations' champions are re-scored on common held-out
-episodes and the best is kept as `best.policy` (`selection.*`).
+Every generation its best candidates are also scored on the same validation
+episodes (`validation.*`); the best ever on those is `best.policy`, and
+patience counts generations without a better one.
 """
 
 from __future__ import annotations
@@ -135,8 +136,10 @@ def make_search(cfg, num_obs: int, num_actions: int):
 
 def _progress(stats, rate, steps_rate, elapsed, generations_left, failures):
   eta = elapsed / max(stats.generation + 1, 1) * generations_left
+  validation = ('' if stats.validation is None
+                else f'  validation {stats.validation:8.1f}')
   return (f'gen {stats.generation:3d}  best {stats.best:8.1f}  mean '
-          f'{stats.mean:8.1f}  best-ever {stats.best_ever:8.1f}  '
+          f'{stats.mean:8.1f}{validation}  best-ever {stats.best_ever:8.1f}  '
           f'{rate:5.1f} evals/s  {steps_rate / 1e3:6.1f}k steps/s  '
           f'failed {failures}  elapsed {elapsed:5.0f}s  left <= {eta:5.0f}s')
 
@@ -149,7 +152,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   num_obs, num_actions = len(task.spec.states), len(task.spec.actions)
   search, objective = make_search(cfg, num_obs, num_actions)
   ckpt_path = os.path.join(out_dir, 'checkpoint.pkl')
-  extra = {'wall_time': 0.0, 'elites': []}
+  extra = {'wall_time': 0.0}
   if os.path.exists(ckpt_path):
     if not cfg.resume:
       raise ValueError(f'{out_dir} already holds a run; pass resume=true to '
@@ -174,18 +177,16 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       t0 = time.time()
       values = evaluator.map(objective, candidates, search.generation_seed)
       eval_time = time.time() - t0
-      stats = search.tell(values)
-      keep = cfg.selection.candidates
-      extra['elites'] = (extra['elites'] + [
-          (stats.generation, stats.best,
-           candidates[int(np.argmax(values))])])[-keep:] if keep else []
       infos = [i or {} for i in evaluator.last_infos]
       steps = sum(i.get('steps', 0) for i in infos)
       diverged = sum(i.get('diverged', 0) for i in infos)
+      failures = evaluator.last_failures
+      stats = search.tell(values, validate(cfg, search, objective, evaluator,
+                                           candidates, values))
       best_policy = objective.policy(search.best[0])
       best_policy.save(os.path.join(out_dir, 'best.policy'))
       writer.generation(stats, values, eval_time=eval_time, steps=steps,
-                        diverged=diverged, failures=evaluator.last_failures,
+                        diverged=diverged, failures=failures,
                         policy=best_policy)
       extra['wall_time'] = time.time() - start
       checkpoint.save(ckpt_path, {'search': search.state_dict(),
@@ -195,18 +196,13 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       print(_progress(stats, len(candidates) / eval_time, steps / eval_time,
                       extra['wall_time'], left, evaluator.failures),
             flush=True)
-    selected = select(cfg, search, objective, evaluator, extra['elites'])
-    objective.policy(selected['candidate']).save(
-        os.path.join(out_dir, 'best.policy'))
-    extra['wall_time'] = time.time() - start
   finally:
     evaluator.close()
     writer.close()
   result = dict(task=cfg.task.name, algo=cfg.algo.name, seed=cfg.seed,
                 best_value=search.best[1], generations=search.generation,
                 stopped=search.done_reason,
-                selected_generation=selected['generation'],
-                validation_value=selected['value'],
+                best_generation=_best_generation(search),
                 wall_time_s=extra['wall_time'],
                 failures=evaluator.failures,
                 policy=os.path.join(out_dir, 'best.policy'))
@@ -216,30 +212,35 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   return result
 
 
-def select(cfg, search, objective, evaluator, elites) -> Dict[str, Any]:
-  """The policy to keep: the best of the last generations' champions on a
-  common set of held-out episodes.
+def validate(cfg, search, objective, evaluator, candidates, values):
+  """Scores the generation's best candidates on the run's validation episodes.
 
-  A champion's value comes from one generation's K initial states and
-  command schedules, and an easy draw can crown a mediocre policy; scoring
-  the last `selection.candidates` champions (and the best ever) on the same
-  `selection.episodes` validation episodes picks the robust one.
+  A candidate's value comes from its generation's K initial states and
+  command schedules, which differ between generations: an easy draw would
+  crown a mediocre policy and stop the search by patience. The top
+  `validation.candidates` of each generation are therefore also scored on
+  `validation.episodes` episodes that are the same for the whole run.
+
+  Returns:
+    (index of the best of them, its validation value) for `Search.tell`, or
+    None when validation is off (episodes 0).
   """
-  best, best_value = search.best
-  episodes = cfg.selection.episodes
-  if not episodes or not elites:
-    return dict(candidate=best, generation=None, value=best_value)
-  pool = [(None, best)] + [(g, c) for g, _, c in elites]
-  validation = dataclasses.replace(objective, episodes=episodes)
-  seed = search.generation_seed ^ VALIDATION_SALT
-  values = evaluator.map(validation, [c for _, c in pool], seed)
-  k = int(np.argmax(values))
-  generation = pool[k][0]
-  print(f'selected the champion of generation '
-        f'{"(best ever)" if generation is None else generation} on '
-        f'{episodes} validation episodes: {values[k]:.1f}', flush=True)
-  return dict(candidate=pool[k][1], generation=generation,
-              value=float(values[k]))
+  episodes = cfg.validation.episodes
+  if not episodes:
+    return None
+  top = [int(i) for i in np.argsort(-np.asarray(values), kind='stable')
+         [:max(1, cfg.validation.candidates)]]
+  scores = evaluator.map(dataclasses.replace(objective, episodes=episodes),
+                         [candidates[i] for i in top],
+                         search.seed ^ VALIDATION_SALT)
+  k = int(np.argmax(scores))
+  return top[k], float(scores[k])
+
+
+def _best_generation(search) -> Optional[int]:
+  """The generation whose candidate is the best ever (None before any)."""
+  improved = [s['generation'] for s in search.history if s['improved']]
+  return improved[-1] if improved else None
 
 
 VALIDATION_SALT = 0x5E1EC7
