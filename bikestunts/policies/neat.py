@@ -3,10 +3,10 @@
 The paper's units are σ(x) = 1/(1+e^-x) (§5.2.1). neat-python's built-in
 'sigmoid' is σ(5x) with clamping, so configs from `make_neat_config` use a
 custom activation 'paper_sigmoid' (registered on every config this module
-builds or loads). A node computes σ(bias + response * Σ w_ij v_j); the
-response is fixed to 1, the bias evolves (the paper's formula has no bias
-term; neat-python's nodes always carry one). Outputs o in (0, 1) map to
-actions 2o - 1.
+builds or loads). A node computes σ(bias + response * Σ w_ij v_j) with the
+response fixed to 1. The paper's unit has no bias: by default the bias is
+held at 0 (`bias=False`); `bias=True` lets it evolve like a weight. Outputs
+o in (0, 1) map to actions 2o - 1.
 """
 
 import math
@@ -59,12 +59,12 @@ aggregation_options   = sum
 aggregation_mutate_rate = 0.0
 bias_init_type        = gaussian
 bias_init_mean        = 0.0
-bias_init_stdev       = 1.0
+bias_init_stdev       = {bias_init_stdev}
 bias_max_value        = {weight_max}
 bias_min_value        = -{weight_max}
 bias_mutate_power     = {weight_mutate_power}
-bias_mutate_rate      = {weight_mutate_rate}
-bias_replace_rate     = {weight_replace_rate}
+bias_mutate_rate      = {bias_mutate_rate}
+bias_replace_rate     = {bias_replace_rate}
 response_init_type    = gaussian
 response_init_mean    = 1.0
 response_init_stdev   = 0.0
@@ -133,7 +133,8 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
                      weight_mutate_rate=0.8, weight_mutate_power=0.5,
                      weight_replace_rate=0.1, weight_max=30.0,
                      enabled_mutate_rate=0.01, compatibility_threshold=3.0,
-                     max_stagnation=15, species_elitism=1, elitism=1):
+                     max_stagnation=15, species_elitism=1, elitism=1,
+                     bias=False):
   """A neat.Config with the paper's settings (§5.2.3).
 
   90 candidates per generation, top 20% of each species survive, crossover,
@@ -160,6 +161,8 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
     max_stagnation: generations without improvement before a species dies.
     species_elitism: species protected from stagnation removal.
     elitism: best genomes per species copied unchanged.
+    bias: whether node biases evolve (with the weight mutation settings);
+      False holds them at 0, as in the paper's σ(Σ w_ij v_j).
 
   Returns:
     The neat.Config, with the 'paper_sigmoid' activation registered.
@@ -177,6 +180,9 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
       weight_mutate_power=float(weight_mutate_power),
       weight_replace_rate=float(weight_replace_rate),
       weight_max=float(weight_max),
+      bias_init_stdev=1.0 if bias else 0.0,
+      bias_mutate_rate=float(weight_mutate_rate) if bias else 0.0,
+      bias_replace_rate=float(weight_replace_rate) if bias else 0.0,
       enabled_mutate_rate=float(enabled_mutate_rate),
       compatibility_threshold=float(compatibility_threshold),
       max_stagnation=int(max_stagnation),

@@ -7,3 +7,4 @@ node_add_prob: 0.03       # add-neuron mutation (Stanley & Miikkulainen 2002)
 conn_add_prob: 0.05       # add-connection mutation
 weight_mutate_rate: 0.8   # chance a weight/bias is perturbed
 weight_mutate_power: 0.5  # Gaussian perturbation stdev
+bias: false               # the paper's units have no bias (true: it evolves)
