@@ -165,6 +165,17 @@ def test_same_seed_same_initial_state_and_schedule():
   assert rollout.episode_seeds(7, 3) != rollout.episode_seeds(8, 3)
 
 
+def test_perturbed_start_but_nominal_pedalling_speed():
+  task, physics = rollout.build(_cfg())
+  starts = []
+  for seed in (1, 2, 3):
+    task._random = np.random.RandomState(seed)
+    task.initialize_episode(physics)
+    starts.append(physics.rear_wheel_speed())
+    assert task.targets.wheel_speed == task.spec.initial.speed == 4.0
+  assert np.ptp(starts) > 0.1  # D still perturbs the initial speed
+
+
 def test_environment_and_fast_loop_agree():
   cfg = _cfg('task.horizon=200')
 

@@ -118,6 +118,7 @@ class TaskSpec:
       'front_wheel_speed' -> `Schedule`.
     rider: Fixed parts of the rider's command at the start (e.g.
       {wheel_speed: 4.0, seated: true}); actions change them from there.
+      The wheel-speed target defaults to the nominal `initial.speed`.
     termination: When the cycle has fallen.
     success: What evaluation counts as a success.
     failed_return: Return of a diverged simulation.
@@ -211,7 +212,10 @@ class BikeTask(base.Task):
     rider = dict(spec.rider)
     self.targets = actions_lib.Targets(
         handlebar=rider.get('handlebar', 0.0),
-        wheel_speed=rider.get('wheel_speed', speed),
+        # D perturbs the start, not the task: the rider pedals toward the
+        # nominal speed (a perturbed target would change, episode by episode,
+        # the lean a turn needs, which the states do not show).
+        wheel_speed=rider.get('wheel_speed', init.speed),
         front_brake=rider.get('front_brake', 0.0),
         rear_brake=rider.get('rear_brake', 0.0),
         pelvis=np.array(rider.get('pelvis', (0.0, 0.0, 0.0)), float),
