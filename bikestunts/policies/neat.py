@@ -75,7 +75,7 @@ response_mutate_rate  = 0.0
 response_replace_rate = 0.0
 weight_init_type      = gaussian
 weight_init_mean      = 0.0
-weight_init_stdev     = 1.0
+weight_init_stdev     = {weight_init_stdev}
 weight_max_value      = {weight_max}
 weight_min_value      = -{weight_max}
 weight_mutate_power   = {weight_mutate_power}
@@ -130,6 +130,7 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
                      survival_threshold=0.2, structural_mutation=True,
                      node_add_prob=0.03, conn_add_prob=0.05,
                      node_delete_prob=0.0, conn_delete_prob=0.0,
+                     weight_init_stdev=1.0,
                      weight_mutate_rate=0.8, weight_mutate_power=0.5,
                      weight_replace_rate=0.1, weight_max=30.0,
                      enabled_mutate_rate=0.01, compatibility_threshold=3.0,
@@ -153,6 +154,8 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
       "neuroevolution without augmenting topology" baseline).
     node_add_prob, conn_add_prob, node_delete_prob, conn_delete_prob:
       structural mutation probabilities per child.
+    weight_init_stdev: stdev of the Gaussian initial (and replacement)
+      weights (and biases, if they evolve).
     weight_mutate_rate, weight_mutate_power, weight_replace_rate, weight_max:
       weight (and bias) mutation: perturbation probability, Gaussian stdev,
       resampling probability, clamp |w| <= weight_max.
@@ -180,7 +183,8 @@ def make_neat_config(num_inputs, num_outputs, *, pop_size=90,
       weight_mutate_power=float(weight_mutate_power),
       weight_replace_rate=float(weight_replace_rate),
       weight_max=float(weight_max),
-      bias_init_stdev=1.0 if bias else 0.0,
+      weight_init_stdev=float(weight_init_stdev),
+      bias_init_stdev=float(weight_init_stdev) if bias else 0.0,
       bias_mutate_rate=float(weight_mutate_rate) if bias else 0.0,
       bias_replace_rate=float(weight_replace_rate) if bias else 0.0,
       enabled_mutate_rate=float(enabled_mutate_rate),
