@@ -93,3 +93,25 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
   assert result['best_value'] == expected['best_value']
   assert result['generations'] == expected['generations']
   assert result['best_generation'] == expected['best_generation']
+
+
+@pytest.mark.slow
+def test_neat_learns_to_balance_and_steer(tmp_path):
+  # The mission's first result, shortened (4 generations of the default 11,
+  # ~2 min): the learned policy must ride the fresh episodes and follow the
+  # handlebar commands, which a policy that only balances does not (its mean
+  # |handlebar error| is ~0.1 rad). Measured: 100% upright, 90% success,
+  # 0.042 rad; the full default run gets 98% (docs/learning.md).
+  out = tmp_path / 'learn'
+  subprocess.run(
+      [os.path.join(BIN, 'bikestunts-train'), 'algo.generations=4',
+       f'hydra.run.dir={out}'],
+      capture_output=True, text=True, check=True)
+  evaluation = subprocess.run(
+      [os.path.join(BIN, 'bikestunts-eval'), f'policy={out}/best.policy',
+       'episodes=20', 'seed=3'],
+      capture_output=True, text=True, check=True)
+  summary = json.loads(evaluation.stdout.strip().splitlines()[-1])
+  assert summary['mean_upright_s'] >= 9.9, summary
+  assert summary['success_rate'] >= 0.8, summary
+  assert summary['mean_abs_handlebar_error'] < 0.06, summary
