@@ -151,12 +151,16 @@ def test_ground_contact_of_the_frame_is_a_fall():
   assert task._has_fallen(physics)
 
 
+def _initialize(task, physics, seed):
+  task._random = np.random.RandomState(seed)
+  task.initialize_episode(physics)
+
+
 def test_same_seed_same_initial_state_and_schedule():
   task, physics = rollout.build(_cfg())
   runs = []
   for seed in (5, 5, 6):
-    task._random = np.random.RandomState(seed)
-    task.initialize_episode(physics)
+    _initialize(task, physics, seed)
     runs.append((physics.data.qvel.copy(), task._schedules['handlebar']))
   np.testing.assert_array_equal(runs[0][0], runs[1][0])
   assert runs[0][1] == runs[1][1]
@@ -169,8 +173,7 @@ def test_perturbed_start_but_nominal_pedalling_speed():
   task, physics = rollout.build(_cfg())
   starts = []
   for seed in (1, 2, 3):
-    task._random = np.random.RandomState(seed)
-    task.initialize_episode(physics)
+    _initialize(task, physics, seed)
     starts.append(physics.rear_wheel_speed())
     assert task.targets.wheel_speed == task.spec.initial.speed == 4.0
   assert np.ptp(starts) > 0.1  # D still perturbs the initial speed
