@@ -202,7 +202,8 @@ def _parse(argv: Sequence[str]) -> argparse.Namespace:
   parser.add_argument('--out', default='fig12.png', help='PNG to write')
   parser.add_argument('--tag', default='value/best',
                       help='scalar tag: value/best (default), '
-                      'value/best_ever, value/mean, ...')
+                      'value/validation (the same episodes every '
+                      'generation), value/best_ever, value/mean, ...')
   parser.add_argument('--spread', default='minmax', choices=('minmax', 'std'),
                       help='shaded band across seeds')
   parser.add_argument('--title', default=None, help='figure title')
