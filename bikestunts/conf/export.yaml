@@ -4,21 +4,13 @@ defaults:
   - bike: road
   - terrain: flat
   - rider: none
+  - sim: default
   - _self_
   - override hydra/job_logging: disabled
   - override hydra/hydra_logging: disabled
 
 out: ???            # output path; relative paths resolve against your cwd
 
-sim:                # scene.SimOptions
-  timestep: 0.002
-  integrator: implicitfast
-  cone: elliptic
-  solver: Newton
-  iterations: 50
-  tolerance: 1.0e-08
-  noslip_iterations: 0
-  impratio: 1.0
 
 hydra:
   run:

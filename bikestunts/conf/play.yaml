@@ -5,6 +5,7 @@ defaults:
   - terrain: flat
   - rider: adult
   - controller: balance_pd
+  - sim: default
   - _self_
   - override hydra/job_logging: disabled
   - override hydra/hydra_logging: disabled
@@ -21,15 +22,6 @@ video_fps: 30
 video_width: 640
 video_height: 480
 
-sim:                  # scene.SimOptions
-  timestep: 0.002
-  integrator: implicitfast
-  cone: elliptic
-  solver: Newton
-  iterations: 50
-  tolerance: 1.0e-08
-  noslip_iterations: 0
-  impratio: 1.0
 
 hydra:
   run:

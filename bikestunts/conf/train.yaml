@@ -12,6 +12,7 @@ defaults:
   - evaluator: process
   - optional task_algo: ${task}_${algo}   # per-combination overrides, if any
   - experiment: null                      # ready-made studies (conf/experiment)
+  - sim: default
   - _self_
 
 seed: 0
@@ -21,15 +22,6 @@ validation:         # each generation's best, re-scored on the run's own
   candidates: 2     # fixed episodes, decide best-ever, patience, best.policy
   episodes: 6       # validation episodes (0: use each generation's values)
 
-sim:                # scene.SimOptions
-  timestep: 0.002
-  integrator: implicitfast
-  cone: elliptic
-  solver: Newton
-  iterations: 50
-  tolerance: 1.0e-08
-  noslip_iterations: 0
-  impratio: 1.0
 
 hydra:
   run:
