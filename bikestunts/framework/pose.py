@@ -105,11 +105,6 @@ def _mul(m, v):
           x[2] * v[0] + y[2] * v[1] + z[2] * v[2])
 
 
-def _mul_t(m, v):
-  """Transposed matrix (columns) times vector."""
-  return (_dot(m[0], v), _dot(m[1], v), _dot(m[2], v))
-
-
 def _matmul(a, b):
   """Product of two matrices given by columns."""
   return (_mul(a, b[0]), _mul(a, b[1]), _mul(a, b[2]))

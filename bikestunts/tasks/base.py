@@ -150,8 +150,7 @@ class TaskSpec:
     if unknown:
       raise ValueError(f'{context}: unknown command(s) {unknown}; valid: '
                        f'{list(valid)}')
-    rider_keys = {'wheel_speed', 'seated', 'handlebar', 'front_brake',
-                  'rear_brake', 'pelvis', 'torso'}
+    rider_keys = {f.name for f in dataclasses.fields(actions_lib.Targets)}
     unknown = sorted(set(spec.rider) - rider_keys)
     if unknown:
       raise ValueError(f'{context}.rider: unknown key(s) {unknown}; valid: '
@@ -204,23 +203,19 @@ class BikeTask(base.Task):
     roll_rate = init.roll_rate + rng.uniform(-1, 1) * init.roll_rate_noise
     rider_control.start_riding(physics, speed, roll=roll, roll_rate=roll_rate)
     if self.control is None or self.control.physics is not physics:
-      self.control = rider_control.RiderControl(physics, spec.control_dt)
+      self._bind(physics)
     self.control.reset()
     horizon_s = spec.horizon * spec.control_dt
     self._schedules = {k: s.sample(rng, horizon_s)
                        for k, s in spec.commands.items()}
-    rider = dict(spec.rider)
-    self.targets = actions_lib.Targets(
-        handlebar=rider.get('handlebar', 0.0),
-        # D perturbs the start, not the task: the rider pedals toward the
-        # nominal speed (a perturbed target would change, episode by episode,
-        # the lean a turn needs, which the states do not show).
-        wheel_speed=rider.get('wheel_speed', init.speed),
-        front_brake=rider.get('front_brake', 0.0),
-        rear_brake=rider.get('rear_brake', 0.0),
-        pelvis=np.array(rider.get('pelvis', (0.0, 0.0, 0.0)), float),
-        torso=np.array(rider.get('torso', (0.0, 0.0, 0.0)), float),
-        seated=rider.get('seated', True))
+    # D perturbs the start, not the task: the rider pedals toward the
+    # nominal speed (a perturbed target would change, episode by episode, the
+    # lean a turn needs, which the states do not show).
+    rider = {'wheel_speed': init.speed, 'seated': True, **spec.rider}
+    for key in ('pelvis', 'torso'):
+      if key in rider:
+        rider[key] = np.array(rider[key], float)
+    self.targets = actions_lib.Targets(**rider)
     self.context = states_lib.Context(
         pelvis0=states_lib.pelvis_position(physics),
         torso0=states_lib.torso_angles(physics))
@@ -228,15 +223,18 @@ class BikeTask(base.Task):
     self.steps = 0
     self.fallen = False
     self.diverged = False
-    self._tire_geoms = np.array([physics.model.name2id(P + w + '_tire', 'geom')
-                                 for w in ('rear_wheel', 'front_wheel')
-                                 if physics.has_joint(w)])
-    # Per-geom masks for the fall check (np.isin per step costs ~20 µs).
-    self._world_geom = physics.model.geom_bodyid == 0
-    self._tire_geom = np.zeros(physics.model.ngeom, bool)
-    self._tire_geom[self._tire_geoms.astype(int)] = True
     self._abs_sums = collections.defaultdict(float)
     self._values = self._measure(physics)
+
+  def _bind(self, physics: physics_lib.BikePhysics) -> None:
+    """What depends only on the scene: the rider's control layer and the
+    per-geom masks of the fall check (np.isin per step costs ~20 µs)."""
+    self.control = rider_control.RiderControl(physics, self.spec.control_dt)
+    tires = [physics.model.name2id(P + w + '_tire', 'geom')
+             for w in ('rear_wheel', 'front_wheel') if physics.has_joint(w)]
+    self._world_geom = physics.model.geom_bodyid == 0
+    self._tire_geom = np.zeros(physics.model.ngeom, bool)
+    self._tire_geom[tires] = True
 
   def _update_commands(self) -> None:
     t = self.context.time
