@@ -35,3 +35,26 @@ def _ride(bike, use_advance, steps=30):
 @pytest.mark.parametrize('bike', ['road', 'unicycle'])
 def test_advance_matches_physics_step(bike):
   np.testing.assert_array_equal(_ride(bike, True), _ride(bike, False))
+
+
+def test_brake_commands_reach_the_wheel_every_step():
+  # RiderControl writes the brakes only when the command changes them; the
+  # wheel's friction must still follow every command (clipped to the limit).
+  scene = scene_lib.build(spec_utils.load_config('bike', 'road'),
+                          spec_utils.load_config('terrain', 'flat'),
+                          spec_utils.load_config('rider', 'adult'),
+                          decorate=False)
+  physics = physics_lib.BikePhysics.from_scene(scene)
+  control = rider_control.RiderControl(physics)
+  rider_control.start_riding(physics, 4.0)
+  friction = physics.named.model.dof_frictionloss
+  limit = physics.brake_limit('rear')
+  for rear, front in [(0.0, 0.0), (5.0, 0.0), (5.0, 0.0), (0.0, 2.0),
+                      (10 * limit, 2.0), (0.0, 0.0)]:
+    control.apply(rider_control.Command(rear_brake=rear, front_brake=front))
+    assert friction[physics_lib.P + 'rear_wheel'] == min(rear, limit)
+    assert friction[physics_lib.P + 'front_wheel'] == front
+  physics.set_brake('rear', 7.0)  # changed behind the control layer's back
+  control.reset()
+  control.apply(rider_control.Command())
+  assert friction[physics_lib.P + 'rear_wheel'] == 0.0

@@ -132,6 +132,17 @@ def test_neat_bias_off_by_default_stays_zero():
   assert biases and all(b == 0.0 for b in biases)
 
 
+def test_neat_initial_weight_spread_follows_the_config():
+  def spread(stdev):
+    config = neat_policy.make_neat_config(4, 1, pop_size=60,
+                                          weight_init_stdev=stdev)
+    s = search.NeatSearch(config, seed=0, generations=1)
+    return np.std([c.weight for cand in s.ask()
+                   for c in cand.genome.connections.values()])
+  assert 0.8 < spread(1.0) < 1.2
+  assert 2.4 < spread(3.0) < 3.6
+
+
 def test_neat_ask_is_the_told_population():
   s = search.NeatSearch(neat_config(), seed=0, generations=3)
   for _ in range(3):
