@@ -9,6 +9,8 @@ import time
 
 import pytest
 
+from bikestunts.framework import plot
+
 BIN = os.path.dirname(sys.executable)
 TINY = ['algo.pop_size=8', 'algo.generations=4', 'task.horizon=80',
         'task.episodes=1', 'evaluator=serial']
@@ -34,6 +36,11 @@ def test_train_writes_policy_tensorboard_and_checkpoint(tmp_path):
   for name in ('best.policy', 'run.yaml', 'checkpoint.pkl', 'result.json'):
     assert (out / name).exists(), name
   assert any(f.startswith('events') for f in os.listdir(out / 'tb'))
+  # The validation score of each generation is logged, and the best ever is
+  # the best of those scores.
+  validation = plot.read_scalars(str(out), 'value/validation')
+  assert sorted(validation) == [0, 1, 2, 3]
+  assert result['best_value'] == pytest.approx(max(validation.values()))
   evaluation = subprocess.run(
       [os.path.join(BIN, 'bikestunts-eval'), f'policy={out}/best.policy',
        'episodes=3', 'seed=5', 'workers=1'],
