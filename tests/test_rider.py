@@ -156,6 +156,28 @@ def test_ik_reaches_random_targets(bike):
   assert worst['torso'] < math.radians(1), worst
 
 
+@pytest.mark.parametrize('bike', ['road', 'bmx', 'high_wheeler', 'unicycle'])
+def test_default_pose_keeps_every_joint_in_range(bike):
+  """Over a whole stroke and handlebar angles of ±0.3 rad, the default pose
+  asks no servo for an angle outside its joint's range (the BMX's low saddle
+  used to fold the knee past 140°, the high wheeler's low bars to twist the
+  shoulders past 90°), and the high wheeler's rider sits upright."""
+  scene = _scene(bike)
+  bike_geo = pose_lib.BikeGeometry.from_spec(scene.bike)
+  geo = rider_lib.geometry(scene.rider)
+  base = pose_lib.default_target(bike_geo, geo)
+  out = set()
+  for steer in (-0.3, 0.0, 0.3):
+    for crank in np.linspace(0, 2 * math.pi, 24, endpoint=False):
+      pose = pose_lib.solve(bike_geo, geo, dataclasses.replace(
+          base, steer=steer, crank=crank))
+      assert pose.reachable
+      out.update(pose.out_of_range())
+  assert not out, out
+  if bike == 'high_wheeler':
+    assert base.torso[0] < math.radians(20), base.torso
+
+
 def test_export_cli_with_rider(tmp_path):
   import os
   import subprocess

@@ -155,7 +155,7 @@ def high_wheeler():
       point(1.5, seat),                                     # saddle + spring
       point(0.2, [0.25, 0, 0.9]),                           # mounting step
   ])
-  grip = [0.74, 0.30, 1.28]
+  grip = [0.80, 0.25, 1.45]  # at the rider's hips: an upright seat
   report('high wheeler fork', [
       *pair(rod, 1.8, [wb, 0.07, rf], [head[0], 0.07, 1.3]),
       point(1.2, head),                                     # steering head

@@ -220,24 +220,32 @@ class BikeGeometry:
                crank_on_fork=(drive.kind == 'direct' and drive.wheel == 'front'),
                seat=np.array([spec.seat[0], 0, spec.seat[1]], float))
 
+  @functools.cached_property
+  def _floats(self):
+    """The fields as floats and float tuples, made once (the solver's hot
+    path reads them every call; treat a `BikeGeometry` as immutable)."""
+    return (_vec(self.steer_point), _vec(self.steer_axis),
+            None if self.grip_left is None else _vec(self.grip_left),
+            _vec(self.crank_axle), float(self.crank_length),
+            float(self.pedal_offset))
+
   def _steer_all(self, points, steer):
     """Points (float tuples) turned by `steer` about the steer axis."""
-    c, axis = _vec(self.steer_point), _vec(self.steer_axis)
+    c, axis = self._floats[:2]
     return tuple(_add(c, _rotate(axis, steer, _sub(p, c))) for p in points)
 
   def _grips(self, steer: float):
     """`grips` as float tuples."""
-    if self.grip_left is None:
+    grip = self._floats[2]
+    if grip is None:
       return None
-    x, y, z = _vec(self.grip_left)
+    x, y, z = grip
     return self._steer_all(((x, y, z), (x, -y, z)), steer)
 
   def _pedals(self, crank: float, steer: float = 0.0):
     """`pedals` as float tuples."""
-    k = float(self.crank_length)
+    _, _, _, axle, k, off = self._floats
     arm = (k * math.cos(crank), 0.0, k * -math.sin(crank))  # right pedal
-    axle = _vec(self.crank_axle)
-    off = float(self.pedal_offset)
     right = _add(_add(axle, arm), (0.0, -off, 0.0))
     left = _add(_sub(axle, arm), (0.0, off, 0.0))
     if self.crank_on_fork:
@@ -398,8 +406,9 @@ def _signs(prefix):
   return (axes[0][1], axes[1][0], axes[2][2])
 
 
-_ANKLE_RANGE = [rng for name, _, _, _, rng in _JOINTS
-                if name == 'ankle_left'][0]
+_ANKLE_RANGE, _KNEE_RANGE = ([rng for name, _, _, _, rng in _JOINTS
+                               if name == joint][0]
+                              for joint in ('ankle_left', 'knee_left'))
 _PELVIS_SIGNS = _signs('pelvis_')
 # Per side: (side, y sign, shoulder signs, hip signs, joint and point names).
 _SIDES = tuple(
@@ -489,15 +498,15 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
   steer, crank = float(target.steer), float(target.crank)
   elbow_out, knee_out = float(target.elbow_out), float(target.knee_out)
   p_pel = np.asarray(target.pelvis, float)
+  lumbar, shoulder_offset, hip_offset, ball, thigh, shank, upper_arm, l2 = (
+      geo.ik_floats)
   r_pel, r_torso, q, shoulders, hips, quat = _trunk(
-      _vec(geo.lumbar), _vec(geo.sc_joint + geo.clavicle), _vec(geo.hip),
-      _vec(p_pel), _vec(target.torso), float(target.pelvis_pitch))
+      lumbar, shoulder_offset, hip_offset, _vec(p_pel), _vec(target.torso),
+      float(target.pelvis_pitch))
   joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
                 pelvis_transverse=q[2])
   point_names, point_values = [], []
   reachable = True
-  ball, thigh, shank = _vec(geo.ball), float(geo.thigh), float(geo.shank)
-  upper_arm, l2 = float(geo.upper_arm), float(geo.forearm + geo.grip)
   grips = bike._grips(steer)
   pedals = bike._pedals(crank, steer)
   lo, hi = _ANKLE_RANGE
@@ -553,13 +562,24 @@ def default_target(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
                    steer: float = 0.0, crank: float = 0.0) -> PoseTarget:
   """A seated riding pose: pelvis on the saddle, arms at 85% of their reach.
 
-  The pelvis sits 0.06 H / 1.75 above and 0.03 m ahead of the saddle top,
-  lower if needed so that the leg at the bottom of the stroke is at most
-  95% extended; the torso leans forward until the grips are within reach.
+  The pelvis sits 0.06 H / 1.75 above and 0.03 m ahead of the saddle top;
+  higher if needed so that the knee stays 0.05 rad inside its range over
+  the whole stroke (a low saddle, as on the BMX); lower if needed so that
+  the leg at the bottom of the stroke is at most 95% extended (this wins).
+  The torso leans forward until the grips are within reach.
   """
   k = geo.height / 1.75
   tgt = PoseTarget(pelvis=bike.seat + [0.03 * k, 0, 0.06 * k],
                    torso=np.zeros(3), steer=steer, crank=crank)
+  knee_max = _KNEE_RANGE[1] - 0.05
+  strokes = [dataclasses.replace(tgt, crank=a)
+             for a in np.linspace(0, math.pi, 12, endpoint=False)]
+  for _ in range(30):  # raise the pelvis until the knees fit the stroke
+    if max(max(p.joints['knee_left'], p.joints['knee_right'])
+           for p in (solve(bike, geo, dataclasses.replace(
+               s, pelvis=tgt.pelvis)) for s in strokes)) <= knee_max:
+      break
+    tgt.pelvis = tgt.pelvis + [0, 0, 0.01]
   for _ in range(30):  # lower the pelvis until the bottom of the stroke fits
     probe = dataclasses.replace(tgt, crank=math.pi / 2)
     pose = solve(bike, geo, probe)

@@ -23,6 +23,7 @@ degree of freedom (`JOINTS`).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Any, Mapping, Optional
 
@@ -208,6 +209,19 @@ class RiderGeometry:
   @property
   def leg_reach(self) -> float:
     return self.thigh + self.shank
+
+  @functools.cached_property
+  def ik_floats(self) -> tuple:
+    """What `pose.solve` reads, as floats and float tuples, made once (it
+    runs every control step; treat a `RiderGeometry` as immutable): lumbar,
+    shoulder offset from the torso, hip offset, ball, thigh, shank, upper
+    arm, forearm + grip."""
+    def vec(a):
+      return tuple(float(x) for x in a)
+    return (vec(self.lumbar), vec(self.sc_joint + self.clavicle),
+            vec(self.hip), vec(self.ball), float(self.thigh),
+            float(self.shank), float(self.upper_arm),
+            float(self.forearm + self.grip))
 
 
 def _seg(name, total_mass, scale):

@@ -80,7 +80,7 @@ class RiderControl:
                                            self.rider_geometry)
     self.has_handlebar = not scene.bike.is_unicycle
     model = physics.model
-    names = list(scene.rider_pose.joints)
+    names = list(scene.rider_pose.joints)  # solve's order, every call
     self._joint_names = names
     self._ctrl_ids = np.array([model.name2id(R + n, 'actuator')
                                for n in names])
@@ -151,8 +151,8 @@ class RiderControl:
     physics = self.physics
     pose = pose_lib.solve(self.bike_geometry, self.rider_geometry,
                           self.target(command))
-    q = np.fromiter((pose.joints[n] for n in self._joint_names), float,
-                    len(self._joint_names))
+    # solve lists the joints in one fixed order, that of _joint_names.
+    q = np.fromiter(pose.joints.values(), float, len(self._joint_names))
     pedalling = self._crank_ref is not None
     rate = (np.zeros_like(q) if self._previous is None or not pedalling
             else (q - self._previous) / self.control_dt)

@@ -26,8 +26,8 @@ frame:                        # backbone, rear fork, sprung saddle, step
   inertia: [0.8634, 1.1809, 0.3194, -0.5136]
 fork:                         # front fork, steering head, bars, spoon brake
   mass: 4.2
-  com: [0.793, 1.192]
-  inertia: [0.2509, 0.2174, 0.0414, 0.0222]
+  com: [0.799, 1.208]
+  inertia: [0.2669, 0.2408, 0.0329, 0.0187]
 drive:
   kind: direct
   wheel: front
@@ -37,5 +37,5 @@ drive:
   crank_inertia: 0.0163
 brake_torque: {front: 40.0, rear: 0.0}   # spoon on the front tire
 seat: [0.62, 1.35]            # just behind and above the front wheel's top
-grips: [0.74, 0.30, 1.28]
+grips: [0.80, 0.25, 1.45]       # at the hips, 15 cm ahead: an upright seat
 frame_color: [0.08, 0.2, 0.12, 1.0]    # racing green
