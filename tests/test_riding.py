@@ -110,12 +110,12 @@ def test_without_balance_control_it_falls():
 
 
 def test_play_cli_prints_json_and_writes_video(tmp_path):
-  video = tmp_path / 'ride.mp4'
+  video, still = tmp_path / 'ride.mp4', tmp_path / 'last.png'
   out = subprocess.run(
       [os.path.join(os.path.dirname(sys.executable), 'bikestunts-play'),
        'controller=balance_pd', 'bike=road', 'duration=0.5',
-       f'video={video}', 'video_width=160', 'video_height=120',
-       'video_fps=10'],
+       f'video={video}', f'still={still}', 'video_width=160',
+       'video_height=120', 'video_fps=10'],
       capture_output=True, text=True, check=True, cwd=tmp_path)
   summary = json.loads(out.stdout.strip().splitlines()[-1])
   for key in ('upright_s', 'mean_speed', 'max_attach_err_m'):
@@ -123,6 +123,11 @@ def test_play_cli_prints_json_and_writes_video(tmp_path):
   assert summary['upright_s'] == pytest.approx(0.5)
   assert summary['video_frames'] == 5
   assert video.stat().st_size > 1000
+  import imageio.v2 as imageio  # pylint: disable=import-outside-toplevel
+  image = imageio.imread(still)
+  assert image.shape[:2] == (120, 160)
+  assert image.std() > 10  # a picture, not a blank frame
+  assert summary['still'] == str(still)
 
 
 def test_play_without_rider_fails_clearly(tmp_path):

@@ -1,4 +1,4 @@
-# bikestunts-play controller=<name> bike=<name> [video=<file.mp4>] ...
+# bikestunts-play controller=<name> bike=<name> [video=<file.mp4>] [still=<file.png>] ...
 # Rides one episode with a hand-written controller and prints a JSON summary.
 defaults:
   - bike: road
@@ -18,6 +18,7 @@ kick_roll_rate: 0.2   # initial roll rate, rad/s (a push to recover from)
 control_dt: 0.01      # s, the paper's control period
 fall_roll: 0.8        # rad: beyond this lean the ride has failed
 video: null           # path of an MP4 to render (headless, follow camera)
+still: null           # path of a PNG of the last frame (follow camera)
 video_fps: 30
 video_width: 640
 video_height: 480

@@ -2,6 +2,7 @@
 
     bikestunts-play controller=balance_pd bike=road
     bikestunts-play controller=balance_pd bike=bmx video=bmx.mp4 duration=10
+    bikestunts-play controller=balance_pd bike=bmx still=bmx.png duration=1
     bikestunts-play policy=outputs/balance_steer/neat/seed_0/best.policy \
         video=learned.mp4
 
@@ -136,7 +137,7 @@ def run_policy(cfg: DictConfig) -> RideResult:
     raise ValueError(f'no run.yaml beside {path}: play a policy written by '
                      'bikestunts-train')
   run_cfg = OmegaConf.to_container(OmegaConf.load(run_yaml), resolve=True)
-  task, physics = rollout.build(run_cfg, decorate=cfg.video is not None)
+  task, physics = rollout.build(run_cfg, decorate=bool(cfg.video or cfg.still))
   recorder = None
   if cfg.video:
     recorder = render.VideoRecorder(
@@ -148,6 +149,7 @@ def run_policy(cfg: DictConfig) -> RideResult:
   finally:
     if recorder is not None:
       recorder.close()
+  _write_still(cfg, physics)
   return _summary(episode.upright_s, episode.fallen,
                   player.speeds or [physics.forward_speed()],
                   player.attach or [0.0],
@@ -162,7 +164,7 @@ def run(cfg: DictConfig) -> RideResult:
   if cfg.rider.kind == 'none':
     raise ValueError('bikestunts-play needs a rider: use rider=adult')
   scene = scene_lib.build(cfg.bike, cfg.terrain, rider=cfg.rider, sim=cfg.sim,
-                          decorate=cfg.video is not None)
+                          decorate=bool(cfg.video or cfg.still))
   physics = physics_lib.BikePhysics.from_scene(scene)
   controller = hydra.utils.instantiate(cfg.controller)
   recorder = None
@@ -172,13 +174,23 @@ def run(cfg: DictConfig) -> RideResult:
                                     width=cfg.video_width,
                                     height=cfg.video_height)
   try:
-    return ride(physics, controller, duration=cfg.duration, speed=cfg.speed,
-                kick_roll_rate=cfg.kick_roll_rate,
-                control_dt=cfg.control_dt, fall_roll=cfg.fall_roll,
-                recorder=recorder)
+    result = ride(physics, controller, duration=cfg.duration,
+                  speed=cfg.speed, kick_roll_rate=cfg.kick_roll_rate,
+                  control_dt=cfg.control_dt, fall_roll=cfg.fall_roll,
+                  recorder=recorder)
   finally:
     if recorder is not None:
       recorder.close()
+  _write_still(cfg, physics)
+  return result
+
+
+def _write_still(cfg: DictConfig, physics: physics_lib.BikePhysics) -> None:
+  """Writes the last frame to `cfg.still` (a PNG), if asked."""
+  if cfg.still:
+    import imageio  # pylint: disable=import-outside-toplevel
+    imageio.imwrite(os.path.abspath(os.path.expanduser(cfg.still)),
+                    render.frame(physics, cfg.video_width, cfg.video_height))
 
 
 @hydra.main(version_base=None, config_path='../conf', config_name='play')
@@ -190,8 +202,9 @@ def _main(cfg: DictConfig) -> None:
                  controller=cfg.controller._target_.rsplit('.', 1)[-1],
                  duration=cfg.duration))
   summary = dict(**driver, **dataclasses.asdict(result))
-  if cfg.video:
-    summary['video'] = os.path.abspath(os.path.expanduser(cfg.video))
+  for key in ('video', 'still'):
+    if cfg[key]:
+      summary[key] = os.path.abspath(os.path.expanduser(cfg[key]))
   print(json.dumps(summary))
 
 

@@ -111,7 +111,7 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
 
   bike_model = bicycle.build(spec, decorate=decorate)
   bike_model.model = BIKE_PREFIX.rstrip('/')
-  _add_follow_camera(bike_model)
+  _add_follow_camera(bike_model, spec)
   attachment = root.attach(bike_model)
   attachment.pos = [0.0, 0.0, arena.start_height]
   if arena.start_pitch:
@@ -130,14 +130,18 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
 FOLLOW_CAMERA = BIKE_PREFIX + 'follow'
 
 
-def _add_follow_camera(bike_model: mjcf.RootElement) -> None:
+def _add_follow_camera(bike_model: mjcf.RootElement,
+                       spec: bicycle.BicycleSpec) -> None:
   """A camera that follows the cycle from behind and to its right.
 
   `trackcom` keeps a fixed world-frame offset from the cycle's centre of mass
-  (the view does not swing when the cycle turns or wobbles).
+  (the view does not swing when the cycle turns or wobbles). Cycles with a
+  saddle above 1 m (the high wheeler) are viewed from higher and further, so
+  that the rider's head stays in the picture.
   """
-  eye = np.array([-1.5, -2.6, 1.35])
-  target = np.array([0.6, 0.0, 0.7])
+  lift = max(0.0, spec.seat[1] - 1.0)
+  eye = np.array([-1.5 * (1 + lift), -2.6 * (1 + lift), 1.35 + lift])
+  target = np.array([0.6, 0.0, 0.7 + lift])
   forward = (target - eye) / np.linalg.norm(target - eye)
   right = np.cross(forward, [0.0, 0.0, 1.0])
   right /= np.linalg.norm(right)
