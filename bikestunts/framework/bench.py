@@ -10,11 +10,12 @@ are not timed). Reports steps per second (one core) and the real-time factor
 A second section times bicycle + rider: every bike a rider can ride, with
 `rider_control.RiderControl` turning a constant command (handlebar 0, driven
 wheel at `--speed`) into servo targets through the IK once per control step,
-then `RiderControl.advance` (`substeps` physics steps); it is reset to a
-rolling start every `--rider-segment` control steps (untimed). Reports
-control steps per second, the real-time factor at the control rate, the
-split of a control step (IK, the rest of the control layer, physics) and the
-ratio to a bare `mujoco.mj_step(m, d, substeps)` loop.
+then `RiderControl.advance` (`substeps` physics steps), timed in segments
+of `--rider-segment` control steps from a rolling start, the bikes taking
+turns. Reports control steps per second (best and median segment), the
+real-time factor at the control rate, the split of a control step (IK, the
+rest of the control layer, physics) and the ratio to a bare
+`mujoco.mj_step(m, d, substeps)` loop.
 
 A third section (`bench_rollout`) times the framework's episode loop
 (`rollout.run_episode`) on the default task against a bare hand-written
@@ -121,72 +122,96 @@ def _timed_solve(totals: list):
     rider_control.pose_lib.solve = solve
 
 
-def bench_rider(name: str, steps: int, speed: float, segment: int,
-                repeats: int = 3) -> dict:
-  """Times `steps` control steps of bike `name` + rider riding on flat ground.
+class _RiderBench:
+  """Times control steps of bike `name` + rider riding on flat ground.
 
-  Per repeat: (1) the plain control loop (`RiderControl.step`) for the rate;
-  (2) the same loop with the control layer (`apply`, with `pose.solve` timed
-  inside it) and the physics (`advance`) timed apart, for the split; (3) a bare
-  `mujoco.mj_step(m, d, substeps)` loop from the same starts, for the
-  framework's overhead. Medians over `repeats`.
+  Each call of `segment()` runs one segment of `segment` control steps from
+  the rolling start three times: (1) the plain control loop
+  (`RiderControl.step`) for the rate; (2) the same loop with the control
+  layer (`apply`, with `pose.solve` timed inside it) and the physics
+  (`advance`) timed apart, for the split; (3) a bare
+  `mujoco.mj_step(m, d, substeps)` loop from the same start, for the
+  framework's overhead. Every segment does the same work, so their spread
+  is the machine's.
   """
-  scene = scene_lib.build(load_bike(name), {'kind': 'flat'}, load_rider(),
-                          decorate=False)
-  physics = physics_lib.BikePhysics.from_scene(scene)
-  control = rider_control.RiderControl(physics)
-  command = rider_control.Command(handlebar=0.0, wheel_speed=speed)
-  nsub = control.substeps
-  m, d = physics.model.ptr, physics.data.ptr
 
-  def segments():
-    done = 0
-    while done < steps:
-      rider_control.start_riding(physics, speed)
-      control.reset()
-      n = min(segment, steps - done)
-      yield n
-      done += n
+  def __init__(self, name: str, speed: float, segment: int):
+    scene = scene_lib.build(load_bike(name), {'kind': 'flat'}, load_rider(),
+                            decorate=False)
+    self.name, self.speed, self.steps = name, speed, segment
+    self.physics = physics_lib.BikePhysics.from_scene(scene)
+    self.control = rider_control.RiderControl(self.physics)
+    self.command = rider_control.Command(handlebar=0.0, wheel_speed=speed)
+    self.samples = {k: [] for k in ('loop', 'ik', 'control', 'physics',
+                                    'bare')}
 
-  loop, ik, ctl, phys, bare = [], [], [], [], []
-  for _ in range(repeats):
-    elapsed = 0.0
-    for n in segments():
-      t0 = time.perf_counter()
-      for _ in range(n):
-        control.step(command)
-      elapsed += time.perf_counter() - t0
-    loop.append(elapsed / steps)
+  def _start(self) -> None:
+    rider_control.start_riding(self.physics, self.speed)
+    self.control.reset()
+
+  def segment(self) -> None:
+    """Times one segment of each kind; appends per-step seconds."""
+    control, command, n = self.control, self.command, self.steps
+    m, d = self.physics.model.ptr, self.physics.data.ptr
+    self._start()
+    t0 = time.perf_counter()
+    for _ in range(n):
+      control.step(command)
+    loop = time.perf_counter() - t0
+    self._start()
     t_ik, t_ctl, t_phys = [0.0], 0.0, 0.0
     with _timed_solve(t_ik):
-      for n in segments():
-        for _ in range(n):
-          t0 = time.perf_counter()
-          control.apply(command)
-          t1 = time.perf_counter()
-          control.advance()
-          t_ctl += t1 - t0
-          t_phys += time.perf_counter() - t1
-    ik.append(t_ik[0] / steps)
-    ctl.append((t_ctl - t_ik[0]) / steps)
-    phys.append(t_phys / steps)
-    elapsed = 0.0
-    for n in segments():
-      control.apply(command)  # servo targets of the riding pose, held
-      t0 = time.perf_counter()
       for _ in range(n):
-        mujoco.mj_step(m, d, nsub)
-      elapsed += time.perf_counter() - t0
-    bare.append(elapsed / steps)
-  per_step = float(np.median(loop))
-  bare_step = float(np.median(bare))
-  return dict(bike=name, timestep=m.opt.timestep, substeps=nsub,
-              control_dt=control.control_dt, steps=steps, nv=m.nv,
-              rate=1.0 / per_step, rtf=control.control_dt / per_step,
-              ik_us=float(np.median(ik)) * 1e6,
-              control_us=float(np.median(ctl)) * 1e6,
-              physics_us=float(np.median(phys)) * 1e6,
-              bare_rate=1.0 / bare_step, ratio=per_step / bare_step)
+        t0 = time.perf_counter()
+        control.apply(command)
+        t1 = time.perf_counter()
+        control.advance()
+        t_ctl += t1 - t0
+        t_phys += time.perf_counter() - t1
+    self._start()
+    control.apply(command)  # servo targets of the riding pose, held
+    nsub = control.substeps
+    t0 = time.perf_counter()
+    for _ in range(n):
+      mujoco.mj_step(m, d, nsub)
+    bare = time.perf_counter() - t0
+    for key, value in (('loop', loop), ('ik', t_ik[0]),
+                       ('control', t_ctl - t_ik[0]), ('physics', t_phys),
+                       ('bare', bare)):
+      self.samples[key].append(value / n)
+
+  def result(self) -> dict:
+    """Best and median rate, median split, median framework / bare."""
+    s = {k: np.asarray(v) for k, v in self.samples.items()}
+    m, control = self.physics.model.ptr, self.control
+    best, median = float(s['loop'].min()), float(np.median(s['loop']))
+    return dict(bike=self.name, timestep=m.opt.timestep,
+                substeps=control.substeps, control_dt=control.control_dt,
+                steps=self.steps * len(s['loop']), nv=m.nv,
+                rate=1.0 / best, median_rate=1.0 / median,
+                rtf=control.control_dt / best,
+                ik_us=float(np.median(s['ik'])) * 1e6,
+                control_us=float(np.median(s['control'])) * 1e6,
+                physics_us=float(np.median(s['physics'])) * 1e6,
+                bare_rate=1.0 / float(np.median(s['bare'])),
+                ratio=float(np.median(s['loop'] / s['bare'])))
+
+
+def bench_riders(names: Sequence[str], steps: int, speed: float,
+                 segment: int, repeats: int = 3) -> List[dict]:
+  """Times `repeats` x `steps` control steps of each bike + rider.
+
+  The bikes take turns segment by segment, so a slow spell of the machine
+  falls on all of them alike. Reports the best segment (the code's cost, as
+  `timeit` reports its minimum: slower segments are other jobs' doing), the
+  median segment, the median split and the median of the per-segment
+  framework / bare ratios (each pair timed back to back).
+  """
+  benches = [_RiderBench(name, speed, segment) for name in names]
+  for _ in range(repeats * max(1, steps // segment)):
+    for b in benches:
+      b.segment()
+  return [b.result() for b in benches]
 
 
 def cpu_model() -> str:
@@ -250,35 +275,44 @@ def render_rider_section(results: Sequence[dict], command: str,
       f'wheel at {speed:g} m/s) into servo targets through `pose.solve` and '
       'advances the physics by `substeps` x timestep. No decorative '
       'geometry, default '
-      '`SimOptions`; single process on one core; reset to the rolling start '
-      f'every {segment} control steps (resets untimed); median of {repeats} '
-      'runs.',
+      '`SimOptions`; single process on one core. Timed in segments of '
+      f'{segment} control steps from the rolling start (resets untimed), '
+      f'{repeats} x control steps / {segment} segments per bike; the bikes '
+      'take turns segment by segment, so a slow spell of the machine falls '
+      'on all of them alike.',
       '',
-      '- Real-time factor: control steps/s x control period.',
-      '- Split (µs per control step, timed in a separate pass): IK = '
+      '- Best: the fastest segment, the code\'s cost on this core (as '
+      '`timeit` reports its minimum: a slower run of the same work is other '
+      'jobs\' doing). Median: the median segment, what a run at this time '
+      'on this machine got.',
+      '- Real-time factor: best control steps/s x control period.',
+      '- Split (µs per control step, median segment, timed in a separate '
+      'pass): IK = '
       '`pose.solve`; control = the rest of `RiderControl.apply` (targets, '
       'crank reference, servo and brake writes); physics = '
       '`RiderControl.advance()` (dm_control\'s legacy step on the raw '
       'pointers: `mj_step2`, `mj_step` x (substeps - 1), `mj_step1`, '
       'invalid-state check).',
       '- Bare: `mujoco.mj_step(m, d, substeps)` on the raw pointers from '
-      'the same starts with the servo targets held; framework / bare is the '
-      'ratio of the time per control step.',
+      'the same start with the servo targets held (median segment); '
+      'framework / bare is the median over segments of the ratio of the '
+      'time per control step, each pair timed back to back.',
       machine_line(),
       f'- Python {platform.python_version()}, MuJoCo {mujoco.__version__}',
       f'- Command: `{command}`',
       '',
       '| bike | nv | timestep (s) | substeps | control steps '
-      '| control steps/s (1 core) | real-time factor (100 Hz) '
+      '| control steps/s (1 core), best | median '
+      '| real-time factor (100 Hz) '
       '| IK (µs) | control (µs) | physics (µs) '
       '| bare mj_step control steps/s | framework / bare |',
-      '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+      '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
   ]
   for r in results:
     lines.append(
         f"| {r['bike']} | {r['nv']} | {r['timestep']:g} | {r['substeps']} | "
-        f"{r['steps']} | {r['rate']:,.0f} | {r['rtf']:,.1f} | "
-        f"{r['ik_us']:,.0f} | {r['control_us']:,.0f} | "
+        f"{r['steps']} | {r['rate']:,.0f} | {r['median_rate']:,.0f} | "
+        f"{r['rtf']:,.1f} | {r['ik_us']:,.0f} | {r['control_us']:,.0f} | "
         f"{r['physics_us']:,.0f} | {r['bare_rate']:,.0f} | "
         f"{r['ratio']:.2f} |")
   lines.append(f'<!-- /{RIDER_SECTION} -->')
@@ -356,14 +390,15 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     results.append(r)
   rider_results = []
   if args.rider_steps > 0 and 'rider' in args.sections:
-    for name in [n for n in names if n in rider_bikes()]:
-      r = bench_rider(name, args.rider_steps, args.speed, args.rider_segment,
-                      args.repeats)
-      print(f"{name + ' + rider':>22s}: {r['rate']:8,.0f} control steps/s  "
-            f"RTF {r['rtf']:5.1f}  IK {r['ik_us']:5.0f} us  control "
+    rider_results = bench_riders([n for n in names if n in rider_bikes()],
+                                 args.rider_steps, args.speed,
+                                 args.rider_segment, args.repeats)
+    for r in rider_results:
+      print(f"{r['bike'] + ' + rider':>22s}: {r['rate']:8,.0f} control "
+            f"steps/s best, {r['median_rate']:6,.0f} median  RTF "
+            f"{r['rtf']:5.1f}  IK {r['ik_us']:5.0f} us  control "
             f"{r['control_us']:4.0f} us  physics {r['physics_us']:5.0f} us  "
             f"framework/bare {r['ratio']:.2f}")
-      rider_results.append(r)
   argv_shown = list(sys.argv[1:] if argv is None else argv)
   command = ' '.join(['bikestunts-bench']
                      + [shlex.quote(a) for a in argv_shown])
