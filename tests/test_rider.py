@@ -156,13 +156,15 @@ def test_ik_reaches_random_targets(bike):
   assert worst['torso'] < math.radians(1), worst
 
 
-@pytest.mark.parametrize('bike', ['road', 'bmx', 'high_wheeler', 'unicycle'])
-def test_default_pose_keeps_every_joint_in_range(bike):
+@pytest.mark.parametrize('bike,rider', [
+    ('road', 'adult'), ('bmx', 'adult'), ('high_wheeler', 'adult'),
+    ('unicycle', 'adult'), ('unicycle', 'clown')])
+def test_default_pose_keeps_every_joint_in_range(bike, rider):
   """Over a whole stroke and handlebar angles of ±0.3 rad, the default pose
   asks no servo for an angle outside its joint's range (the BMX's low saddle
   used to fold the knee past 140°, the high wheeler's low bars to twist the
   shoulders past 90°), and the high wheeler's rider sits upright."""
-  scene = _scene(bike)
+  scene = _scene(bike, spec_utils.load_config('rider', rider))
   bike_geo = pose_lib.BikeGeometry.from_spec(scene.bike)
   geo = rider_lib.geometry(scene.rider)
   base = pose_lib.default_target(bike_geo, geo)

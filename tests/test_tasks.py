@@ -208,3 +208,20 @@ def test_bad_config_fails_before_simulation(override, message):
     rollout.build(_cfg(override))
   assert message in str(err.value)
   assert 'valid' in str(err.value) or 'supports' in str(err.value)
+
+
+def test_the_unicycle_is_ridden_by_the_clown_with_table_4s_unicycle_row():
+  """The clown is the adult model with its own size and colours; the task
+  sets the unicycle's torque limits (Table 4)."""
+  _, physics = rollout.build(_cfg('task=unicycle'))
+  rider = physics.scene.rider
+  assert (rider.height, rider.mass) == (1.70, 65.0)
+  frc = physics.named.model.actuator_forcerange
+  for joint, limit in (('wrist_left_flex', 10.0), ('shoulder_right_abd', 150.0),
+                       ('knee_left', 100.0), ('ankle_right', 60.0),
+                       ('pelvis_transverse', 2000.0)):
+    assert frc[f'rider/{joint}'][1] == pytest.approx(limit), joint
+  model = physics.model
+  rider_mass = sum(model.body_mass[i] for i in range(model.nbody)
+                   if model.id2name(i, 'body').startswith('rider/'))
+  assert rider_mass == pytest.approx(65.0, rel=1e-6)

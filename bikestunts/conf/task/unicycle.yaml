@@ -4,6 +4,7 @@
 defaults:
   - override /bike: unicycle
   - override /terrain: flat
+  - override /rider: clown       # the paper's figure 11
 
 rider:
   torque_limits:   # Table 4, unicycle (N m)
