@@ -2,8 +2,8 @@
 
 Each tile is `bikestunts-play controller=balance_pd bike=<name> still=...`
 after 1.5 s of riding (the follow camera, 480 x 360; 0.5 s on the unicycle,
-which the steering controller cannot balance for long); the four tiles are
-laid out two by two. Run: MUJOCO_GL=egl python tools/render_riders.py
+which the steering controller cannot balance for long, ridden by the clown
+as in the paper's figure 11); the four tiles are laid out two by two. Run: MUJOCO_GL=egl python tools/render_riders.py
 """
 
 import os
@@ -16,16 +16,19 @@ from hydra import compose, initialize_config_module
 
 from bikestunts.framework import play
 
-BIKES = {'road': 1.5, 'bmx': 1.5, 'high_wheeler': 1.5, 'unicycle': 0.5}
+# Bike: (seconds ridden before the still, rider config).
+BIKES = {'road': (1.5, 'adult'), 'bmx': (1.5, 'adult'),
+         'high_wheeler': (1.5, 'adult'), 'unicycle': (0.5, 'clown')}
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(
     __file__))), 'docs', 'riders.png')
 
 
 def tile(bike: str, path: str) -> np.ndarray:
-  """One still of `bike` after BIKES[bike] s of balance_pd riding."""
+  """One still of `bike` after BIKES[bike][0] s of balance_pd riding."""
   with initialize_config_module('bikestunts.conf', version_base=None):
     cfg = compose('play', overrides=[
-        f'bike={bike}', 'controller=balance_pd', f'duration={BIKES[bike]}',
+        f'bike={bike}', f'rider={BIKES[bike][1]}', 'controller=balance_pd',
+        f'duration={BIKES[bike][0]}',
         f'still={path}', 'video_width=480', 'video_height=360'])
   result = play.run(cfg)
   if result.fell:

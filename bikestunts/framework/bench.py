@@ -263,7 +263,7 @@ def render_section(results: Sequence[dict], command: str, speed: float,
 
 
 def render_rider_section(results: Sequence[dict], command: str,
-                         speed: float, segment: int, repeats: int) -> str:
+                         speed: float, segment: int) -> str:
   lines = [
       f'<!-- {RIDER_SECTION} -->',
       '## Bicycle + rider control step',
@@ -277,9 +277,9 @@ def render_rider_section(results: Sequence[dict], command: str,
       'geometry, default '
       '`SimOptions`; single process on one core. Timed in segments of '
       f'{segment} control steps from the rolling start (resets untimed), '
-      f'{repeats} x control steps / {segment} segments per bike; the bikes '
-      'take turns segment by segment, so a slow spell of the machine falls '
-      'on all of them alike.',
+      f'{results[0]["steps"] // segment} segments ({results[0]["steps"]} '
+      'control steps) per bike; the bikes take turns segment by segment, so '
+      'a slow spell of the machine falls on all of them alike.',
       '',
       '- Best: the fastest segment, the code\'s cost on this core (as '
       '`timeit` reports its minimum: a slower run of the same work is other '
@@ -407,8 +407,8 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
                                         args.segment, args.repeats))
   if rider_results:
     update_doc(args.out, render_rider_section(
-        rider_results, command, args.speed, args.rider_segment,
-        args.repeats), RIDER_SECTION)
+        rider_results, command, args.speed, args.rider_segment),
+        RIDER_SECTION)
   if args.rollout_steps > 0 and 'rollout' in args.sections:
     _rollout_section(args, command)
   print(f'updated {os.path.abspath(args.out)}')
