@@ -32,7 +32,7 @@ def _standalone(spec):
   return mjcf.Physics.from_mjcf_model(root)
 
 
-@pytest.mark.parametrize('bike', ['road', 'bmx'])
+@pytest.mark.parametrize('bike', ['road', 'bmx', 'high_wheeler', 'unicycle'])
 def test_compiles_with_servos_and_equalities(bike):
   scene = _scene(bike)
   physics = physics_lib.BikePhysics.from_scene(scene)
@@ -40,21 +40,22 @@ def test_compiles_with_servos_and_equalities(bike):
            for i in range(physics.model.nu)]
   assert sorted(n for n in names if n.startswith('rider/')) == sorted(
       'rider/' + j for j in rider_lib.JOINTS)
-  for eq in ('left_hand_grip', 'right_hand_grip', 'left_foot_pedal',
-             'right_foot_pedal', 'rider_seat_weld'):
+  hands = ([] if scene.bike.is_unicycle
+           else ['left_hand_grip', 'right_hand_grip'])
+  equalities = hands + ['left_foot_pedal', 'right_foot_pedal',
+                        'rider_seat_weld']
+  for eq in equalities:
     assert physics.named.data.eq_active[eq]
   assert scene.rider_pose.reachable
   assert scene.rider_pose.out_of_range() == []
   # In the default pose every rider equality (weld relpose included) holds.
   rider_lib.set_pose(physics, scene.rider_pose)
   m, d = physics.model, physics.data
-  ids = [m.name2id(n, 'equality') for n in ('rider_seat_weld',
-                                            'left_hand_grip',
-                                            'right_foot_pedal')]
+  ids = [m.name2id(n, 'equality') for n in equalities]
   rows = [i for i in range(d.nefc)
           if d.efc_type[i] == mujoco.mjtConstraint.mjCNSTR_EQUALITY
           and d.efc_id[i] in ids]
-  assert len(rows) == 12
+  assert len(rows) == 3 * (len(equalities) - 1) + 6  # connects + the weld
   assert np.abs(d.efc_pos[rows]).max() < 1e-9
 
 
@@ -111,12 +112,14 @@ def test_mass_and_height(height, mass):
 def _fk_errors(physics, pose, steer, crank):
   rider_lib.set_pose(physics, pose, steer=steer, crank=crank)
   site = physics.named.data.site_xpos
+  attached = ('pedal',) if physics.scene.bike.is_unicycle else ('grip',
+                                                                'pedal')
   errs = [np.linalg.norm(site[f'rider/{a}_{s}'] - site[f'bike/{a}_{s}'])
-          for a in ('grip', 'pedal') for s in ('left', 'right')]
+          for a in attached for s in ('left', 'right')]
   return max(errs)
 
 
-@pytest.mark.parametrize('bike', ['road', 'bmx'])
+@pytest.mark.parametrize('bike', ['road', 'bmx', 'high_wheeler', 'unicycle'])
 def test_ik_reaches_random_targets(bike):
   scene = _scene(bike)
   physics = physics_lib.BikePhysics.from_scene(scene)
