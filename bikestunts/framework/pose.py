@@ -558,6 +558,16 @@ def _shoulder_z(geo):
   return geo.lumbar + geo.sc_joint + geo.clavicle
 
 
+def _max_knee(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
+              target: PoseTarget) -> float:
+  """Largest knee angle of either leg over a whole stroke, rad (half a turn
+  covers both legs' strokes)."""
+  return max(max(pose.joints['knee_left'], pose.joints['knee_right'])
+             for pose in (solve(bike, geo, dataclasses.replace(
+                 target, crank=a)) for a in np.linspace(
+                     0, math.pi, 12, endpoint=False)))
+
+
 def default_target(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
                    steer: float = 0.0, crank: float = 0.0) -> PoseTarget:
   """A seated riding pose: pelvis on the saddle, arms at 85% of their reach.
@@ -571,13 +581,8 @@ def default_target(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
   k = geo.height / 1.75
   tgt = PoseTarget(pelvis=bike.seat + [0.03 * k, 0, 0.06 * k],
                    torso=np.zeros(3), steer=steer, crank=crank)
-  knee_max = _KNEE_RANGE[1] - 0.05
-  strokes = [dataclasses.replace(tgt, crank=a)
-             for a in np.linspace(0, math.pi, 12, endpoint=False)]
   for _ in range(30):  # raise the pelvis until the knees fit the stroke
-    if max(max(p.joints['knee_left'], p.joints['knee_right'])
-           for p in (solve(bike, geo, dataclasses.replace(
-               s, pelvis=tgt.pelvis)) for s in strokes)) <= knee_max:
+    if _max_knee(bike, geo, tgt) <= _KNEE_RANGE[1] - 0.05:
       break
     tgt.pelvis = tgt.pelvis + [0, 0, 0.01]
   for _ in range(30):  # lower the pelvis until the bottom of the stroke fits
