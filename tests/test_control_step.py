@@ -5,18 +5,19 @@ import pytest
 
 from bikestunts.framework import physics as physics_lib
 from bikestunts.framework import rider_control
-from bikestunts.framework import scene as scene_lib
-from bikestunts.framework import spec_utils
+from bikestunts.framework import scripted
+
+
+def _riding(bike):
+  """(physics, RiderControl) of `bike` + adult rider rolling at 4 m/s."""
+  physics = scripted.make_physics(bike)
+  control = rider_control.RiderControl(physics)
+  rider_control.start_riding(physics, 4.0)
+  return physics, control
 
 
 def _ride(bike, use_advance, steps=30):
-  scene = scene_lib.build(spec_utils.load_config('bike', bike),
-                          spec_utils.load_config('terrain', 'flat'),
-                          spec_utils.load_config('rider', 'adult'),
-                          decorate=False)
-  physics = physics_lib.BikePhysics.from_scene(scene)
-  control = rider_control.RiderControl(physics)
-  rider_control.start_riding(physics, 4.0)
+  physics, control = _riding(bike)
   out = []
   for i in range(steps):
     command = rider_control.Command(handlebar=0.05, wheel_speed=4.0,
@@ -40,13 +41,7 @@ def test_advance_matches_physics_step(bike):
 def test_brake_commands_reach_the_wheel_every_step():
   # RiderControl writes the brakes only when the command changes them; the
   # wheel's friction must still follow every command (clipped to the limit).
-  scene = scene_lib.build(spec_utils.load_config('bike', 'road'),
-                          spec_utils.load_config('terrain', 'flat'),
-                          spec_utils.load_config('rider', 'adult'),
-                          decorate=False)
-  physics = physics_lib.BikePhysics.from_scene(scene)
-  control = rider_control.RiderControl(physics)
-  rider_control.start_riding(physics, 4.0)
+  physics, control = _riding('road')
   friction = physics.named.model.dof_frictionloss
   limit = physics.brake_limit('rear')
   for rear, front in [(0.0, 0.0), (5.0, 0.0), (5.0, 0.0), (0.0, 2.0),
