@@ -4,7 +4,7 @@ import os
 import subprocess
 import sys
 
-from bikestunts.framework import bench
+from bikestunts.framework.bench import cycles as bench
 
 BENCH = os.path.join(os.path.dirname(sys.executable), 'bikestunts-bench')
 

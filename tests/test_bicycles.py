@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 import yaml
 
-from bikestunts.framework import bicycle
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import scene
+from bikestunts.framework.sim import bicycle
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.sim import scene
 
 P = scene.BIKE_PREFIX
-_CONF = pathlib.Path(bicycle.__file__).parents[1] / 'conf' / 'bike'
+_CONF = pathlib.Path(bicycle.__file__).parents[2] / 'conf' / 'bike'
 BIKES = {p.stem: yaml.safe_load(p.read_text())
          for p in sorted(_CONF.glob('*.yaml'))}
 

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import rider_control
-from bikestunts.framework import scripted
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import control as rider_control
+from bikestunts.framework.rider import scripted
 
 
 def _riding(bike):

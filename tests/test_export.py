@@ -11,7 +11,7 @@ import numpy as np
 from omegaconf import OmegaConf
 from dm_control import mjcf
 
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework.sim import scene as scene_lib
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
 EXPORT = os.path.join(os.path.dirname(sys.executable), 'bikestunts-export')

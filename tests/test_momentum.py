@@ -2,7 +2,7 @@
 
 import pytest
 
-from bikestunts.framework import scripted
+from bikestunts.framework.rider import scripted
 
 
 @pytest.fixture(scope='module')

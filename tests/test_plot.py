@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from torch.utils.tensorboard import SummaryWriter
 
-from bikestunts.framework import plot
+from bikestunts.framework.apps import plot
 
 BIN = os.path.dirname(sys.executable)
 

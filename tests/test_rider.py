@@ -8,25 +8,25 @@ import numpy as np
 import pytest
 from dm_control import mjcf
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import pose as pose_lib
-from bikestunts.framework import rider as rider_lib
-from bikestunts.framework import scene as scene_lib
-from bikestunts.framework import spec_utils
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import pose as pose_lib
+from bikestunts.framework.rider import model as rider_lib
+from bikestunts.framework.sim import scene as scene_lib
+from bikestunts.framework import config as config_lib
 
 def _terrain():
-  return spec_utils.load_config('terrain', 'flat')
+  return config_lib.load_config('terrain', 'flat')
 
 
 def _scene(bike, rider=None, **kwargs):
-  cfg = spec_utils.load_config('rider', 'adult')
+  cfg = config_lib.load_config('rider', 'adult')
   cfg.update(rider or {})
-  return scene_lib.build(spec_utils.load_config('bike', bike), _terrain(), cfg,
+  return scene_lib.build(config_lib.load_config('bike', bike), _terrain(), cfg,
                          **kwargs)
 
 
 def _standalone(spec):
-  root = spec_utils.new_model('stand')
+  root = config_lib.new_model('stand')
   frame = root.attach(rider_lib.build(spec))
   frame.add('freejoint')
   return mjcf.Physics.from_mjcf_model(root)
@@ -167,7 +167,7 @@ def test_default_pose_keeps_every_joint_in_range(bike, rider):
   asks no servo for an angle outside its joint's range (the BMX's low saddle
   used to fold the knee past 140°, the high wheeler's low bars to twist the
   shoulders past 90°), and the high wheeler's rider sits upright."""
-  scene = _scene(bike, spec_utils.load_config('rider', rider))
+  scene = _scene(bike, config_lib.load_config('rider', rider))
   bike_geo = pose_lib.BikeGeometry.from_spec(scene.bike)
   geo = rider_lib.geometry(scene.rider)
   base = pose_lib.default_target(bike_geo, geo)

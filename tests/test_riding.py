@@ -8,19 +8,19 @@ import sys
 import numpy as np
 import pytest
 
-from bikestunts.framework import controllers
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import play
-from bikestunts.framework import rider as rider_lib
-from bikestunts.framework import rider_control
-from bikestunts.framework import scene as scene_lib
-from bikestunts.framework import spec_utils
+from bikestunts.framework.rider import controllers
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.apps import play
+from bikestunts.framework.rider import model as rider_lib
+from bikestunts.framework.rider import control as rider_control
+from bikestunts.framework.sim import scene as scene_lib
+from bikestunts.framework import config as config_lib
 
 
 def _physics(bike, stand=False, **scene_kwargs):
-  scene = scene_lib.build(spec_utils.load_config('bike', bike),
-                          spec_utils.load_config('terrain', 'flat'),
-                          rider=spec_utils.load_config('rider', 'adult'),
+  scene = scene_lib.build(config_lib.load_config('bike', bike),
+                          config_lib.load_config('terrain', 'flat'),
+                          rider=config_lib.load_config('rider', 'adult'),
                           decorate=False, **scene_kwargs)
   if stand:
     # A workshop stand: the frame welded (stiffly) to the world, the ground

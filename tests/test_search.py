@@ -12,9 +12,9 @@ import numpy as np
 import omegaconf
 import pytest
 
-from bikestunts.framework import checkpoint
-from bikestunts.framework import evaluators
-from bikestunts.framework import search
+from bikestunts.framework.search import checkpoint
+from bikestunts.framework.search import evaluators
+from bikestunts.framework.search import algorithms as search
 from bikestunts.policies import neat as neat_policy
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')

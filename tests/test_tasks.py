@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from hydra import compose, initialize_config_module
 
-from bikestunts.framework import actions as actions_lib
-from bikestunts.framework import rewards as rewards_lib
-from bikestunts.framework import rollout
-from bikestunts.framework import spec_utils
-from bikestunts.framework import states as states_lib
+from bikestunts.tasks import actions as actions_lib
+from bikestunts.tasks import rewards as rewards_lib
+from bikestunts.tasks import rollout
+from bikestunts.framework import config as config_lib
+from bikestunts.tasks import states as states_lib
 
 # Table 3 of the paper, in our names (docs/mdp.md maps them to symbols).
 TABLE_3 = {
@@ -39,7 +39,7 @@ TABLE_3 = {
                   'rear_wheel_speed', 'rear_wheel_speed_error',
                   'torso_transverse'], ['rear_accel', 'torso_transverse_rate']),
 }
-TASKS = spec_utils.config_names('task')
+TASKS = config_lib.config_names('task')
 
 
 def _cfg(*overrides):

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import scene as scene_lib
-from bikestunts.framework import terrain as terrain_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.sim import scene as scene_lib
+from bikestunts.framework.sim import terrain as terrain_lib
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
 

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from bikestunts.framework import plot
+from bikestunts.framework.apps import plot
 
 BIN = os.path.dirname(sys.executable)
 TINY = ['algo.pop_size=8', 'algo.generations=4', 'task.horizon=80',

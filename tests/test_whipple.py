@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from bicycleparameters import bicycle as bp
 
-from bikestunts.framework import validation
+from bikestunts.framework.sim import validation
 
 SPEEDS = [float(v) for v in range(1, 11)]
 

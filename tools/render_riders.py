@@ -14,7 +14,7 @@ import imageio.v2 as imageio
 import numpy as np
 from hydra import compose, initialize_config_module
 
-from bikestunts.framework import play
+from bikestunts.framework.apps import play
 
 # Bike: (seconds ridden before the still, rider config).
 BIKES = {'road': (1.5, 'adult'), 'bmx': (1.5, 'adult'),

@@ -4,7 +4,7 @@ A task config (conf/task/*.yaml, `task:` node) picks states and actions by
 name (Tables 1 and 2), composes reward terms (eq. 5), and describes the
 initial-state distribution D, the user commands, termination and success.
 `control.Environment` runs it, and so does the search's fast loop
-(`bikestunts.framework.rollout`): the same methods, one place for each piece
+(`bikestunts.tasks.rollout`): the same methods, one place for each piece
 of task logic.
 """
 
@@ -19,12 +19,12 @@ import numpy as np
 from dm_control.suite import base
 from dm_env import specs
 
-from bikestunts.framework import actions as actions_lib
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import rewards as rewards_lib
-from bikestunts.framework import rider_control
-from bikestunts.framework import spec_utils
-from bikestunts.framework import states as states_lib
+from bikestunts.tasks import actions as actions_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.tasks import rewards as rewards_lib
+from bikestunts.framework.rider import control as rider_control
+from bikestunts.framework import config as config_lib
+from bikestunts.tasks import states as states_lib
 
 P = physics_lib.P
 _WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC,
@@ -139,10 +139,10 @@ class TaskSpec:
 
   @classmethod
   def from_config(cls, cfg: Mapping[str, Any]) -> 'TaskSpec':
-    cfg = spec_utils.to_plain(cfg)
+    cfg = config_lib.to_plain(cfg)
     context = f"task {cfg.get('name')!r}"
-    spec = spec_utils.from_mapping(cls, cfg, context)
-    spec.commands = {k: spec_utils.from_mapping(Schedule, v,
+    spec = config_lib.from_mapping(cls, cfg, context)
+    spec.commands = {k: config_lib.from_mapping(Schedule, v,
                                                 f'{context}.commands.{k}')
                      for k, v in dict(spec.commands).items()}
     valid = ('handlebar', 'pitch', 'rear_wheel_speed', 'front_wheel_speed')

@@ -12,7 +12,7 @@ defaults:
   - override /policy@_global_.policy: linear
 
 name: cma              # run-directory label
-_target_: bikestunts.framework.search.CmaSearch
+_target_: bikestunts.framework.search.algorithms.CmaSearch
 _partial_: true
 pop_size: 90
 generations: 50

@@ -3,7 +3,7 @@
 # Instantiate partially; the app supplies num_inputs, num_outputs and seed:
 #   hydra.utils.instantiate(cfg.algo)(num_inputs=..., num_outputs=..., seed=...)
 name: neat_fixed              # run-directory label
-_target_: bikestunts.framework.search.neat_search
+_target_: bikestunts.framework.search.algorithms.neat_search
 _partial_: true
 pop_size: 90
 generations: 50

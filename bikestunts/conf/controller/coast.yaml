@@ -1,2 +1,2 @@
 # No balance control: hold the default pose and coast.
-_target_: bikestunts.framework.controllers.Coast
+_target_: bikestunts.framework.rider.controllers.Coast

@@ -1,27 +1,25 @@
 """Validation of the `whipple` bicycle against Meijaard et al. (2007).
 
-`bikestunts-validate` regenerates docs/validation.md and the eigenvalue plot;
-the test suite calls the same functions.
+`bikestunts-validate` (apps/validate.py) regenerates docs/validation.md and
+the eigenvalue plot from `report`; the test suite calls the same functions.
 """
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import datetime
 import math
 import os
 import platform
-import sys
 from typing import Callable, Dict, List, Optional, Sequence
 
 import mujoco
 import numpy as np
 
-from bikestunts.framework import linearize
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import scene as scene_lib
-from bikestunts.framework import spec_utils
+from bikestunts.framework.sim import linearize
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.sim import scene as scene_lib
+from bikestunts.framework import config as config_lib
 
 # Benchmark canonical matrices, M q'' + v C1 q' + (g K0 + v^2 K2) q = f
 # (shared/reference/whipple-benchmark.md).
@@ -75,11 +73,11 @@ def whipple_physics(strict: bool = True) -> physics_lib.BikePhysics:
     strict: Benchmark-grade contacts and timestep (else the defaults used
       in everyday simulation, 2 ms).
   """
-  cfg = spec_utils.load_config('bike', 'whipple')
+  cfg = config_lib.load_config('bike', 'whipple')
   if strict:
     cfg['contact']['solref'] = list(STRICT_SOLREF)
   sim = STRICT_SIM if strict else DEFAULT_SIM
-  scene = scene_lib.build(cfg, spec_utils.load_config('terrain', 'flat'),
+  scene = scene_lib.build(cfg, config_lib.load_config('terrain', 'flat'),
                           sim=sim)
   return physics_lib.BikePhysics.from_scene(scene)
 
@@ -349,18 +347,3 @@ issue's tolerances (2% per eigenvalue, 1% weave speed, 2% capsize speed),
 and checks that the everyday settings keep weave and castering within 2% and
 the critical speeds within 1%.
 """
-
-
-def main(argv: Optional[Sequence[str]] = None) -> int:
-  """CLI: regenerate the validation report."""
-  parser = argparse.ArgumentParser(description=__doc__)
-  parser.add_argument('--docs', default='docs',
-                      help='folder for validation.md and the plot')
-  args = parser.parse_args(argv)
-  path = report(args.docs)
-  print(f'wrote {path}')
-  return 0
-
-
-if __name__ == '__main__':
-  sys.exit(main())

@@ -1,57 +1,48 @@
-"""`bikestunts-bench`: simulation speed of every bicycle config.
+"""Speed of the simulation: bare bicycles, and bicycle + rider control steps.
 
 For each ``conf/bike/*.yaml``, on flat ground with the default
-`scene.SimOptions`, the bike is set rolling at `--speed` and stepped with
+`scene.SimOptions`, the bike is set rolling at `speed` and stepped with
 `mujoco.mj_step` in a single process; it is reset to the rolling start every
-`--segment` steps so that a falling bike does not skew the figures (resets
+`segment` steps so that a falling bike does not skew the figures (resets
 are not timed). Reports steps per second (one core) and the real-time factor
-(steps/s x timestep), and rewrites the marked section of `docs/performance.md`.
+(steps/s x timestep).
 
-A second section times bicycle + rider: every bike a rider can ride, with
-`rider_control.RiderControl` turning a constant command (handlebar 0, driven
-wheel at `--speed`) into servo targets through the IK once per control step,
+The rider section times bicycle + rider: every bike a rider can ride, with
+`control.RiderControl` turning a constant command (handlebar 0, driven
+wheel at `speed`) into servo targets through the IK once per control step,
 then `RiderControl.advance` (`substeps` physics steps), timed in segments
-of `--rider-segment` control steps from a rolling start, the bikes taking
+of `rider_segment` control steps from a rolling start, the bikes taking
 turns. Reports control steps per second (best and median segment), the
 real-time factor at the control rate, the split of a control step (IK, the
 rest of the control layer, physics) and the ratio to a bare
-`mujoco.mj_step(m, d, substeps)` loop.
-
-A third section (`bench_rollout`) times the framework's episode loop
-(`rollout.run_episode`) on the default task against a bare hand-written
-loop with the same policy, IK and physics, and one generation of candidates
-under `mujoco.batch` lockstep stepping against the `ProcessEvaluator`.
-
-Usage::
-
-  bikestunts-bench --steps 20000 --rider-steps 2000 [--out docs/performance.md]
+`mujoco.mj_step(m, d, substeps)` loop. `bikestunts-bench` (apps/bench.py)
+runs these and `bench.rollout` and rewrites docs/performance.md.
 """
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import glob
 import os
 import platform
 import re
-import shlex
-import sys
 import time
-from typing import List, Optional, Sequence
+from typing import List, Sequence
 
 import mujoco
 import numpy as np
 from omegaconf import OmegaConf
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import pose as pose_lib
-from bikestunts.framework import rider_control
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import pose as pose_lib
+from bikestunts.framework.rider import control as rider_control
+from bikestunts.framework.sim import scene as scene_lib
 
-CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(__file__)), 'conf')
-REPO_DOCS = os.path.join(os.path.dirname(os.path.dirname(
-    os.path.dirname(os.path.abspath(__file__)))), 'docs', 'performance.md')
+CONF_DIR = config_lib.CONF_DIR
+# docs/performance.md of a source checkout (bikestunts/framework/bench/ -> root).
+REPO_DOCS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.dirname(os.path.abspath(__file__))))), 'docs', 'performance.md')
 SECTION = 'bench:bicycles'
 RIDER_SECTION = 'bench:rider'
 
@@ -337,110 +328,3 @@ def update_doc(path: str, section: str, name: str = SECTION) -> None:
   os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
   with open(path, 'w') as f:
     f.write(text)
-
-
-def main(argv: Optional[Sequence[str]] = None) -> None:
-  parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-  parser.add_argument('--steps', type=int, default=20000,
-                      help='timed steps per bike')
-  parser.add_argument('--segment', type=int, default=1000,
-                      help='steps between resets to the rolling start')
-  parser.add_argument('--speed', type=float, default=4.0, help='m/s')
-  parser.add_argument('--repeats', type=int, default=3,
-                      help='timed runs per bike; the median is reported')
-  parser.add_argument('--bikes', nargs='*', default=None,
-                      help='bike config names (default: all in conf/bike)')
-  parser.add_argument('--rider-steps', type=int, default=2000,
-                      help='timed control steps per bike with a rider '
-                      '(0: skip the rider section)')
-  parser.add_argument('--rider-segment', type=int, default=100,
-                      help='control steps between resets to the rolling '
-                      'start')
-  parser.add_argument('--rollout-steps', type=int, default=1000,
-                      help='episode length for the framework vs bare loop '
-                      'section (0: skip it)')
-  parser.add_argument('--rollout-seeds', type=int, default=3,
-                      help='episodes (seeds 0..n-1) per repeat')
-  parser.add_argument('--rollout-check', type=int, default=300,
-                      help='control steps over which the two loops are '
-                      'checked to follow the same trajectory')
-  parser.add_argument('--batch-candidates', type=int, default=16,
-                      help='candidates of the mujoco.batch vs process pool '
-                      'generation (0: skip it)')
-  parser.add_argument('--batch-steps', type=int, default=300,
-                      help='control steps of each candidate episode')
-  parser.add_argument('--batch-workers', type=int, default=2,
-                      help='threads (batch) and processes (pool)')
-  parser.add_argument('--sections', nargs='*',
-                      default=['bicycles', 'rider', 'rollout'],
-                      choices=['bicycles', 'rider', 'rollout'],
-                      help='sections to run and rewrite (default: all)')
-  parser.add_argument('--out', default=REPO_DOCS,
-                      help='markdown file whose bench sections are rewritten')
-  args = parser.parse_args(argv)
-  names = args.bikes or bike_configs()
-  unknown = sorted(set(names) - set(bike_configs()))
-  if unknown:
-    parser.error(f'unknown bike(s) {unknown}; valid: {bike_configs()}')
-  results = []
-  for name in names if 'bicycles' in args.sections else []:
-    r = bench_bike(name, args.steps, args.speed, args.segment, args.repeats)
-    print(f"{name:>14s}: {r['rate']:10,.0f} steps/s  RTF {r['rtf']:7.1f}  "
-          f"(dt {r['timestep']:g} s)")
-    results.append(r)
-  rider_results = []
-  if args.rider_steps > 0 and 'rider' in args.sections:
-    rider_results = bench_riders([n for n in names if n in rider_bikes()],
-                                 args.rider_steps, args.speed,
-                                 args.rider_segment, args.repeats)
-    for r in rider_results:
-      print(f"{r['bike'] + ' + rider':>22s}: {r['rate']:8,.0f} control "
-            f"steps/s best, {r['median_rate']:6,.0f} median  RTF "
-            f"{r['rtf']:5.1f}  IK {r['ik_us']:5.0f} us  control "
-            f"{r['control_us']:4.0f} us  physics {r['physics_us']:5.0f} us  "
-            f"framework/bare {r['ratio']:.2f}")
-  argv_shown = list(sys.argv[1:] if argv is None else argv)
-  command = ' '.join(['bikestunts-bench']
-                     + [shlex.quote(a) for a in argv_shown])
-  if results:
-    update_doc(args.out, render_section(results, command, args.speed,
-                                        args.segment, args.repeats))
-  if rider_results:
-    update_doc(args.out, render_rider_section(
-        rider_results, command, args.speed, args.rider_segment),
-        RIDER_SECTION)
-  if args.rollout_steps > 0 and 'rollout' in args.sections:
-    _rollout_section(args, command)
-  print(f'updated {os.path.abspath(args.out)}')
-
-
-def _rollout_section(args, command: str) -> None:
-  """Runs and writes the framework vs bare loop (and batch) section."""
-  from bikestunts.framework import bench_rollout  # pylint: disable=g-import-not-at-top
-  cfg = bench_rollout.default_config()
-  loops = bench_rollout.bench_loops(cfg, args.rollout_steps,
-                                    list(range(args.rollout_seeds)),
-                                    args.repeats, args.rollout_check)
-  print(f"rollout: framework {loops['framework']:,.0f}  bare "
-        f"{loops['bare']:,.0f}  physics only {loops['physics']:,.0f} "
-        f"control steps/s; framework/bare {loops['ratio']:.2f} (wall), "
-        f"{loops['ratio_cpu']:.2f} (CPU); max obs diff "
-        f"{loops['max_obs_diff']:.1e}")
-  generation = None
-  if args.batch_candidates > 0:
-    generation = bench_rollout.bench_generation(
-        cfg, args.batch_candidates, args.batch_steps, args.repeats,
-        args.batch_workers)
-    print('generation: ' + '  '.join(
-        f'{k} {generation[k]:,.0f}'
-        for k in ('batch', 'batch_1thread', 'process', 'serial'))
-          + ' candidate control steps/s')
-  versions = (f'- Python {platform.python_version()}, '
-              f'MuJoCo {mujoco.__version__}')
-  update_doc(args.out, bench_rollout.render_section(
-      loops, generation, command, machine_line(), versions),
-             bench_rollout.SECTION)
-
-
-if __name__ == '__main__':
-  main()

@@ -19,7 +19,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from bikestunts.framework import physics as physics_lib
+from bikestunts.framework.sim import physics as physics_lib
 
 P = physics_lib.P
 

@@ -11,8 +11,8 @@ import dataclasses
 
 import numpy as np
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import rider_control
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import control as rider_control
 
 
 @dataclasses.dataclass

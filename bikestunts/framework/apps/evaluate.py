@@ -23,8 +23,8 @@ import yaml
 from omegaconf import OmegaConf
 
 from bikestunts import policies
-from bikestunts.framework import evaluators
-from bikestunts.framework import rollout
+from bikestunts.framework.search import evaluators
+from bikestunts.tasks import rollout
 
 # Evaluation seeds live apart from training's generation seeds.
 EVAL_SALT = 0xE7A1
@@ -110,11 +110,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
 
 def _with_group_overrides(cfg, overrides):
   """Applies `group=name` (a config of that group) or `a.b=value` overrides."""
-  from bikestunts.framework import spec_utils  # pylint: disable=import-outside-toplevel
+  from bikestunts.framework import config as config_lib  # pylint: disable=import-outside-toplevel
   for item in overrides:
     key, _, value = item.partition('=')
     if '.' not in key and key in ('bike', 'terrain', 'rider'):
-      cfg[key] = spec_utils.load_config(key, value)
+      cfg[key] = config_lib.load_config(key, value)
     else:
       OmegaConf.update(cfg, key, yaml.safe_load(value) if value else None,
                        merge=False)

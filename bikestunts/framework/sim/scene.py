@@ -8,11 +8,17 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 from dm_control import mjcf
 
-from bikestunts.framework import bicycle
-from bikestunts.framework import spec_utils
-from bikestunts.framework import terrain as terrain_lib
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.rider import model as rider_lib
+from bikestunts.framework.rider import pose as pose_lib
+from bikestunts.framework.sim import bicycle
+from bikestunts.framework.sim import names
+from bikestunts.framework.sim import terrain as terrain_lib
 
-BIKE_PREFIX = 'bike/'
+BIKE_PREFIX = names.BIKE_PREFIX
+# Stiffness of the rider's equalities: solref time constant (s) and damping
+# ratio. 4 ms is twice the default timestep, MuJoCo's stable minimum.
+EQUALITY_SOLREF = (0.004, 1.0)
 
 
 @dataclasses.dataclass
@@ -88,11 +94,10 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
   if sim is None:
     sim = SimOptions()
   elif not isinstance(sim, SimOptions):
-    sim = spec_utils.from_mapping(SimOptions, spec_utils.to_plain(sim), 'sim')
-  rider = spec_utils.to_plain(rider)
+    sim = config_lib.from_mapping(SimOptions, config_lib.to_plain(sim), 'sim')
+  rider = config_lib.to_plain(rider)
   rider_spec = None
   if rider and rider.get('kind', 'none') == 'adult':
-    from bikestunts.framework import rider as rider_lib
     rider_spec = rider_lib.RiderSpec.from_config(rider)
   elif rider and rider.get('kind', 'none') != 'none':
     raise ValueError(f"unknown rider kind {rider.get('kind')!r}; valid "
@@ -120,11 +125,59 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
     attachment.quat = [math.cos(half), 0.0, math.sin(half), 0.0]
   attachment.add('freejoint', name='root')
   rider_pose = None
-  if rider_spec is not None:  # in the riding pose, see rider.attach
-    rider_pose = rider_lib.attach(root, bike_model, attachment, rider_spec,
-                                  spec)
+  if rider_spec is not None:
+    rider_pose = _attach_rider(root, bike_model, attachment, rider_spec, spec)
   return Scene(model=root, bike=spec, arena=arena, sim=sim, rider=rider_spec,
                rider_pose=rider_pose)
+
+
+def _attach_rider(root: mjcf.RootElement, bike_model: mjcf.RootElement,
+           bike_frame, spec: rider_lib.RiderSpec, bike_spec):
+  """Attaches the rider to a scene in the default riding pose.
+
+  Args:
+    root: The scene's MJCF root.
+    bike_model: The attached cycle's model.
+    bike_frame: The cycle's attachment frame (its pos and quat are used).
+    spec: The rider.
+    bike_spec: The cycle's `BicycleSpec`.
+
+  Returns:
+    The `pose.Pose` of the default riding pose (joint targets; the model's
+    qpos0 is the standing zero pose, see `set_pose`).
+  """
+  geo = rider_lib.geometry(spec)
+  bike_geo = pose_lib.BikeGeometry.from_spec(bike_spec)
+  target = pose_lib.default_target(bike_geo, geo)
+  pose = pose_lib.solve(bike_geo, geo, target)
+  model = rider_lib.build(spec)
+  frame = root.attach(model)
+  bpos = np.zeros(3) if bike_frame.pos is None else np.array(bike_frame.pos)
+  bquat = (np.array([1.0, 0, 0, 0]) if bike_frame.quat is None
+           else np.array(bike_frame.quat))
+  frame.pos = list(bpos + rider_lib.quat_mat(bquat) @ pose.pelvis_pos)
+  frame.quat = list(rider_lib.quat_mul(bquat, pose.pelvis_quat))
+  frame.add('freejoint', name='root')
+  solref = list(EQUALITY_SOLREF)
+  for side in ('left', 'right'):
+    bike_grip = bike_model.find('site', f'grip_{side}')
+    if bike_grip is not None:
+      root.equality.add('connect', name=names.HAND_GRIP.format(side=side),
+                        site1=model.find('site', f'grip_{side}'),
+                        site2=bike_grip, solref=solref)
+    root.equality.add('connect', name=names.FOOT_PEDAL.format(side=side),
+                      site1=model.find('site', f'pedal_{side}'),
+                      site2=bike_model.find('site', f'pedal_{side}'),
+                      solref=solref)
+  # relpose: the pelvis's pose in the bicycle frame (body2 relative to body1);
+  # a task may rewrite it in eq_data and toggle it with data.eq_active.
+  root.equality.add('weld', name=names.SEAT_WELD,
+                    body1=bike_model.find('body', 'frame'),
+                    body2=model.find('body', 'pelvis'),
+                    relpose=list(pose.pelvis_pos) + list(pose.pelvis_quat),
+                    active='true' if spec.seated else 'false', solref=solref)
+  return pose
+
 
 
 FOLLOW_CAMERA = BIKE_PREFIX + 'follow'

@@ -18,7 +18,7 @@ import dataclasses
 import math
 from typing import Any, List, Mapping, Sequence
 
-from bikestunts.framework import states as states_lib
+from bikestunts.tasks import states as states_lib
 
 TERMS = ('upright', 'state', 'product', 'gated', 'inverse')
 

@@ -20,10 +20,10 @@ from typing import Optional, Union
 
 import numpy as np
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import rider_control as rc
-from bikestunts.framework import scene as scene_lib
-from bikestunts.framework import spec_utils
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import control as rc
+from bikestunts.framework.sim import scene as scene_lib
+from bikestunts.framework import config as config_lib
 
 P = physics_lib.P
 PhysicsOrBike = Union[physics_lib.BikePhysics, str]
@@ -32,9 +32,9 @@ PhysicsOrBike = Union[physics_lib.BikePhysics, str]
 def make_physics(bike: str = 'bmx', terrain: str = 'flat',
                  rider: str = 'adult') -> physics_lib.BikePhysics:
   """Compiles a headless scene from config names."""
-  scene = scene_lib.build(spec_utils.load_config('bike', bike),
-                          spec_utils.load_config('terrain', terrain),
-                          rider=spec_utils.load_config('rider', rider),
+  scene = scene_lib.build(config_lib.load_config('bike', bike),
+                          config_lib.load_config('terrain', terrain),
+                          rider=config_lib.load_config('rider', rider),
                           decorate=False)
   return physics_lib.BikePhysics.from_scene(scene)
 

@@ -15,8 +15,8 @@ from typing import Callable, Dict, Optional
 import mujoco
 import numpy as np
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import pose as pose_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import pose as pose_lib
 
 P = physics_lib.P
 R = 'rider/'

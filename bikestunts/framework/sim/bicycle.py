@@ -24,7 +24,7 @@ from typing import Any, Mapping, Optional, Sequence
 import numpy as np
 from dm_control import mjcf
 
-from bikestunts.framework import spec_utils
+from bikestunts.framework import config as config_lib
 
 # Collision bits: wheels touch terrain; frame parts touch terrain only.
 WHEEL_CONTYPE, WHEEL_CONAFFINITY = 1, 1
@@ -206,8 +206,8 @@ class BicycleSpec:
   @classmethod
   def from_config(cls, cfg: Mapping[str, Any]) -> 'BicycleSpec':
     """Builds a spec from a (Hydra/OmegaConf or plain) mapping."""
-    cfg = spec_utils.to_plain(cfg)
-    return spec_utils.from_mapping(cls, cfg, context=f"bike {cfg.get('name')!r}")
+    cfg = config_lib.to_plain(cfg)
+    return config_lib.from_mapping(cls, cfg, context=f"bike {cfg.get('name')!r}")
 
 
 def total_mass(spec: BicycleSpec) -> float:
@@ -315,7 +315,7 @@ def build(spec: BicycleSpec, decorate: bool = True) -> mjcf.RootElement:
     attached to a scene (which adds the free joint).
   """
   spec.validate()
-  model = spec_utils.new_model(spec.name)
+  model = config_lib.new_model(spec.name)
   frame = model.worldbody.add('body', name='frame')
   _inertial(frame, (spec.frame.com[0], 0, spec.frame.com[1]),
             spec.frame.mass, spec.frame.inertia)

@@ -16,7 +16,6 @@ patience counts generations without a better one.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import json
 import os
 import time
@@ -27,109 +26,10 @@ import numpy as np
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from bikestunts import policies
-from bikestunts.framework import checkpoint
-from bikestunts.framework import rollout
-from bikestunts.framework import tensorboard as tb_lib
-
-NEAT_ALGOS = ('neat_search',)
-FIXED_SIZE_FAMILIES = ('spline', 'mlp', 'linear', 'composite')
-
-
-# ---- the objective, evaluated in worker processes ------------------------------
-
-
-@functools.lru_cache(maxsize=4)
-def _built(cfg_json: str):
-  """(task, physics) for a config, built once per process."""
-  return rollout.build(json.loads(cfg_json))
-
-
-@dataclasses.dataclass
-class EpisodeObjective:
-  """Mean return of a candidate over the generation's K initial states.
-
-  Picklable: holds the composed config as JSON and builds the scene once per
-  worker. A diverged episode scores the task's failed return; the counts of
-  steps and diverged episodes come back as info for logging.
-  """
-  cfg_json: str
-  family: str
-  neat_config: Any = None
-  policy_cfg: Optional[Dict[str, Any]] = None
-  num_obs: int = 0
-  num_actions: int = 0
-  episodes: Optional[int] = None  # None: the task's K
-
-  def policy(self, candidate):
-    if self.family == 'neat':
-      return policies.NeatPolicy(candidate.genome if hasattr(
-          candidate, 'genome') else candidate, self.neat_config)
-    factory = _factory(json.dumps(self.policy_cfg), self.num_obs,
-                       self.num_actions)
-    return factory.build(candidate)
-
-  def __call__(self, candidate, generation_seed: int):
-    task, physics = _built(self.cfg_json)
-    policy = self.policy(candidate)
-    episodes = [rollout.run_episode(task, physics, policy, s)
-                for s in rollout.episode_seeds(
-                    generation_seed, self.episodes or task.spec.episodes)]
-    info = dict(steps=sum(e.steps for e in episodes),
-                diverged=sum(e.diverged for e in episodes))
-    return float(np.mean([e.ret for e in episodes])), info
-
-
-@functools.lru_cache(maxsize=4)
-def _factory(policy_json: str, num_obs: int, num_actions: int):
-  return policies.make_policy_factory(json.loads(policy_json), num_obs,
-                                      num_actions)
-
-
-# ---- composition ---------------------------------------------------------
-
-
-def _algo_kind(cfg) -> str:
-  target = cfg.algo._target_.rsplit('.', 1)[-1]
-  return 'neat' if target in NEAT_ALGOS else 'cma'
-
-
-def check_combination(cfg) -> None:
-  """Raises ValueError for a policy family the search cannot optimize."""
-  family = cfg.policy.family
-  if _algo_kind(cfg) == 'neat' and family != 'neat':
-    raise ValueError(f'algo={cfg.algo.name} evolves NEAT networks: use '
-                     f'policy=neat (got policy={family})')
-  if _algo_kind(cfg) == 'cma' and family not in FIXED_SIZE_FAMILIES:
-    raise ValueError(f'algo={cfg.algo.name} optimizes a fixed-size parameter '
-                     f'vector: use policy= one of {list(FIXED_SIZE_FAMILIES)} '
-                     f'(got policy={family})')
-
-
-def make_search(cfg, num_obs: int, num_actions: int):
-  """The search for a config, and the objective that scores its candidates."""
-  check_combination(cfg)
-  algo = OmegaConf.to_container(cfg.algo, resolve=True)
-  algo.pop('name')
-  make = hydra.utils.instantiate(algo)
-  plain = OmegaConf.to_container(cfg, resolve=True)
-  scene_cfg = json.dumps({k: plain[k] for k in ('task', 'bike', 'terrain',
-                                                'rider', 'sim')},
-                         sort_keys=True)
-  policy_cfg = dict(plain['policy'])
-  if _algo_kind(cfg) == 'neat':
-    genome = {k: v for k, v in policy_cfg.items() if k != 'family'}
-    search = make(num_inputs=num_obs, num_outputs=num_actions, seed=cfg.seed,
-                  genome_params=genome)
-    objective = EpisodeObjective(scene_cfg, 'neat', neat_config=search.config)
-  else:
-    factory = _factory(json.dumps(policy_cfg), num_obs, num_actions)
-    search = make(x0=factory.initial_theta, seed=cfg.seed)
-    objective = EpisodeObjective(scene_cfg, policy_cfg['family'],
-                                 policy_cfg=policy_cfg, num_obs=num_obs,
-                                 num_actions=num_actions)
-  return search, objective
-
+from bikestunts.framework.search import checkpoint
+from bikestunts.framework.search import objective as objective_lib
+from bikestunts.tasks import rollout
+from bikestunts.framework.search import tensorboard as tb_lib
 
 # ---- the run -------------------------------------------------------------
 
@@ -150,7 +50,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   plain = OmegaConf.to_container(cfg, resolve=True)
   task, _ = rollout.build(plain)  # checks the whole combination first
   num_obs, num_actions = len(task.spec.states), len(task.spec.actions)
-  search, objective = make_search(cfg, num_obs, num_actions)
+  search, objective = objective_lib.make_search(cfg, num_obs, num_actions)
   ckpt_path = os.path.join(out_dir, 'checkpoint.pkl')
   extra = {'wall_time': 0.0}
   if os.path.exists(ckpt_path):
@@ -246,7 +146,7 @@ def _best_generation(search) -> Optional[int]:
 VALIDATION_SALT = 0x5E1EC7
 
 
-@hydra.main(version_base=None, config_path='../conf', config_name='train')
+@hydra.main(version_base=None, config_path='pkg://bikestunts.conf', config_name='train')
 def _main(cfg: DictConfig) -> float:
   result = train(cfg, HydraConfig.get().runtime.output_dir)
   print(json.dumps(result))

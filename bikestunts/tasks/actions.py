@@ -15,7 +15,7 @@ from typing import Callable, Dict, Optional, Sequence
 
 import numpy as np
 
-from bikestunts.framework import rider_control
+from bikestunts.framework.rider import control as rider_control
 
 # Bounds of the integrated targets.
 HANDLEBAR_LIMIT = 1.0    # rad

@@ -20,8 +20,8 @@ from typing import Dict, Mapping, Optional
 
 import numpy as np
 
-from bikestunts.framework import bicycle
-from bikestunts.framework import rider as rider_lib
+from bikestunts.framework.sim import bicycle
+from bikestunts.framework.rider import model as rider_lib
 
 _EX, _EY, _EZ = np.eye(3)
 

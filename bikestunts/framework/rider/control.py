@@ -18,9 +18,10 @@ from typing import Optional, Sequence
 import mujoco
 import numpy as np
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import pose as pose_lib
-from bikestunts.framework import rider as rider_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.rider import pose as pose_lib
+from bikestunts.framework.rider import model as rider_lib
+from bikestunts.framework.sim import names as names_lib
 
 P = physics_lib.P
 R = 'rider/'
@@ -90,7 +91,7 @@ class RiderControl:
     self._driven_dof = model.jnt_dofadr[model.name2id(P + driven, 'joint')]
     self._driven_radius = physics.wheel_radius(driven)
     self._ratio = physics.gear_ratio()
-    self._seat_weld = model.name2id(rider_lib.SEAT_WELD, 'equality')
+    self._seat_weld = model.name2id(names_lib.SEAT_WELD, 'equality')
     # Position servos damp joint velocity toward zero; adding (kv / kp) times
     # the target's velocity to the target makes them track a moving target
     # (kp (q* - q) + kv (q̇* - q̇)), which pedalling needs.

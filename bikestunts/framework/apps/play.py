@@ -25,10 +25,10 @@ import hydra
 import numpy as np
 from omegaconf import DictConfig
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import render
-from bikestunts.framework import rider_control
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.sim import render
+from bikestunts.framework.rider import control as rider_control
+from bikestunts.framework.sim import scene as scene_lib
 
 
 @dataclasses.dataclass
@@ -130,7 +130,7 @@ def run_policy(cfg: DictConfig) -> RideResult:
   """One episode of a trained policy on its task (run.yaml beside it)."""
   from omegaconf import OmegaConf  # pylint: disable=import-outside-toplevel
   from bikestunts import policies  # pylint: disable=import-outside-toplevel
-  from bikestunts.framework import rollout  # pylint: disable=import-outside-toplevel
+  from bikestunts.tasks import rollout  # pylint: disable=import-outside-toplevel
   path = os.path.abspath(os.path.expanduser(cfg.policy_file))
   run_yaml = os.path.join(os.path.dirname(path), 'run.yaml')
   if not os.path.exists(run_yaml):
@@ -193,7 +193,7 @@ def _write_still(cfg: DictConfig, physics: physics_lib.BikePhysics) -> None:
                     render.frame(physics, cfg.video_width, cfg.video_height))
 
 
-@hydra.main(version_base=None, config_path='../conf', config_name='play')
+@hydra.main(version_base=None, config_path='pkg://bikestunts.conf', config_name='play')
 def _main(cfg: DictConfig) -> None:
   result = run(cfg)
   driver = (dict(policy=os.path.abspath(os.path.expanduser(cfg.policy_file)))

@@ -13,8 +13,8 @@ from typing import Any, Dict, Mapping, Optional
 import numpy as np
 from dm_control.rl import control
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.framework.sim import scene as scene_lib
 from bikestunts.tasks import base as task_lib
 
 

@@ -18,7 +18,7 @@ import sys
 import hydra
 from omegaconf import DictConfig, OmegaConf
 
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework.sim import scene as scene_lib
 
 
 def export(scene: scene_lib.Scene, path: str) -> str:
@@ -42,7 +42,7 @@ def export(scene: scene_lib.Scene, path: str) -> str:
   return path
 
 
-@hydra.main(version_base=None, config_path='../conf', config_name='export')
+@hydra.main(version_base=None, config_path='pkg://bikestunts.conf', config_name='export')
 def main(cfg: DictConfig) -> None:
   """Composes bike + terrain + rider from the config and writes `out`."""
   if OmegaConf.is_missing(cfg, 'out'):

@@ -18,25 +18,11 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework.sim import names
+from bikestunts.framework.sim import scene as scene_lib
 
-P = scene_lib.BIKE_PREFIX
-
-
-def free_joint_id(model, prefix: str, what: str) -> int:
-  """Id of the first free joint whose name starts with `prefix`.
-
-  dm_control names a free joint added to an attachment frame
-  '<model>/<name>/', so attached models are found by their prefix.
-
-  Raises:
-    ValueError: naming `what` if there is none.
-  """
-  for j in range(model.njnt):
-    if (model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
-        and model.id2name(j, 'joint').startswith(prefix)):
-      return j
-  raise ValueError(f'the scene has no free joint on {what}')
+P = names.BIKE_PREFIX
+free_joint_id = names.free_joint_id
 
 
 class BikePhysics(mjcf.Physics):

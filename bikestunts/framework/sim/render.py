@@ -11,7 +11,7 @@ from typing import Optional
 import numpy as np
 from dm_control import mjcf
 
-from bikestunts.framework import scene as scene_lib
+from bikestunts.framework.sim import scene as scene_lib
 
 
 def frame(physics: mjcf.Physics, width: int = 640, height: int = 480,

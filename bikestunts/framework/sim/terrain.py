@@ -17,7 +17,7 @@ from typing import Any, Callable, Dict, Mapping
 import numpy as np
 from dm_control import mjcf
 
-from bikestunts.framework import spec_utils
+from bikestunts.framework import config as config_lib
 
 GROUND_CONTYPE, GROUND_CONAFFINITY = 1, 3
 # Spacing of a plane's rendering grid, m (MuJoCo draws size / spacing quads a
@@ -41,7 +41,7 @@ class Arena:
 
 def _base(name: str) -> mjcf.RootElement:
   """A root with light, sky and floor material."""
-  model = spec_utils.new_model(name)
+  model = config_lib.new_model(name)
   model.visual.headlight.ambient = [0.35, 0.35, 0.35]
   model.visual.headlight.diffuse = [0.5, 0.5, 0.5]
   model.visual.quality.shadowsize = 4096
@@ -259,7 +259,7 @@ def build(cfg: Mapping[str, Any]) -> Arena:
   Raises:
     ValueError: for an unknown kind or unknown parameters, listing valid ones.
   """
-  cfg = dict(spec_utils.to_plain(cfg))
+  cfg = dict(config_lib.to_plain(cfg))
   kind = cfg.pop('kind', None)
   if kind not in BUILDERS:
     raise ValueError(f'unknown terrain kind {kind!r}; valid kinds: '

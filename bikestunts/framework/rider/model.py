@@ -30,8 +30,8 @@ from typing import Any, Mapping, Optional
 import numpy as np
 from dm_control import mjcf
 
-from bikestunts.framework import physics as physics_lib
-from bikestunts.framework import spec_utils
+from bikestunts.framework.sim import names
+from bikestunts.framework import config as config_lib
 
 # Rider geoms touch the terrain (contype 1, conaffinity 3) and nothing else:
 # not the wheels (1, 1), the frame parts (2, 0) nor each other.
@@ -111,8 +111,8 @@ class RiderSpec:
 
   @classmethod
   def from_config(cls, cfg: Mapping[str, Any]) -> 'RiderSpec':
-    cfg = spec_utils.to_plain(cfg)
-    spec = spec_utils.from_mapping(cls, cfg, context='rider')
+    cfg = config_lib.to_plain(cfg)
+    spec = config_lib.from_mapping(cls, cfg, context='rider')
     if spec.kind != 'adult':
       raise ValueError(f"rider: kind must be 'adult', got {spec.kind!r}")
     if spec.height <= 0 or spec.mass <= 0:
@@ -370,7 +370,7 @@ def build(spec: RiderSpec) -> mjcf.RootElement:
   geo = geometry(spec)
   k = spec.height / 1.75  # geom thickness scale
   seg = geo.segments
-  model = spec_utils.new_model('rider')
+  model = config_lib.new_model('rider')
   skin, shirt = spec.skin_color, spec.shirt_color
   shorts, shoes = spec.shorts_color, spec.shoe_color
   bodies = {}
@@ -451,18 +451,8 @@ def build(spec: RiderSpec) -> mjcf.RootElement:
   return model
 
 
-# ---- scene composition ------------------------------------------------------
-# Equalities the scene adds (no prefix): ball joints hand-grip and foot-pedal
-# (the paper's toe clips) and the pelvis-seat weld for seated tasks.
-SEAT_WELD = 'rider_seat_weld'
-HAND_GRIP = '{side}_hand_grip'
-FOOT_PEDAL = '{side}_foot_pedal'
-# Equality stiffness: solref time constant (s) and damping ratio. 4 ms is
-# twice the default timestep, MuJoCo's stable minimum.
-EQUALITY_SOLREF = (0.004, 1.0)
-
-
-def _quat_mul(a, b):
+def quat_mul(a, b):
+  """Hamilton product of two (w, x, y, z) quaternions."""
   w1, x1, y1, z1 = a
   w2, x2, y2, z2 = b
   return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
@@ -471,7 +461,8 @@ def _quat_mul(a, b):
                    w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
 
 
-def _quat_mat(q):
+def quat_mat(q):
+  """Rotation matrix of a unit (w, x, y, z) quaternion."""
   w, x, y, z = q
   return np.array([
       [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
@@ -479,58 +470,9 @@ def _quat_mat(q):
       [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
-def attach(root: mjcf.RootElement, bike_model: mjcf.RootElement,
-           bike_frame, spec: RiderSpec, bike_spec):
-  """Attaches the rider to a scene in the default riding pose.
-
-  Args:
-    root: The scene's MJCF root.
-    bike_model: The attached cycle's model.
-    bike_frame: The cycle's attachment frame (its pos and quat are used).
-    spec: The rider.
-    bike_spec: The cycle's `BicycleSpec`.
-
-  Returns:
-    The `pose.Pose` of the default riding pose (joint targets; the model's
-    qpos0 is the standing zero pose, see `set_pose`).
-  """
-  from bikestunts.framework import pose as pose_lib
-  geo = geometry(spec)
-  bike_geo = pose_lib.BikeGeometry.from_spec(bike_spec)
-  target = pose_lib.default_target(bike_geo, geo)
-  pose = pose_lib.solve(bike_geo, geo, target)
-  model = build(spec)
-  frame = root.attach(model)
-  bpos = np.zeros(3) if bike_frame.pos is None else np.array(bike_frame.pos)
-  bquat = (np.array([1.0, 0, 0, 0]) if bike_frame.quat is None
-           else np.array(bike_frame.quat))
-  frame.pos = list(bpos + _quat_mat(bquat) @ pose.pelvis_pos)
-  frame.quat = list(_quat_mul(bquat, pose.pelvis_quat))
-  frame.add('freejoint', name='root')
-  solref = list(EQUALITY_SOLREF)
-  for side in ('left', 'right'):
-    bike_grip = bike_model.find('site', f'grip_{side}')
-    if bike_grip is not None:
-      root.equality.add('connect', name=HAND_GRIP.format(side=side),
-                        site1=model.find('site', f'grip_{side}'),
-                        site2=bike_grip, solref=solref)
-    root.equality.add('connect', name=FOOT_PEDAL.format(side=side),
-                      site1=model.find('site', f'pedal_{side}'),
-                      site2=bike_model.find('site', f'pedal_{side}'),
-                      solref=solref)
-  # relpose: the pelvis's pose in the bicycle frame (body2 relative to body1);
-  # a task may rewrite it in eq_data and toggle it with data.eq_active.
-  root.equality.add('weld', name=SEAT_WELD,
-                    body1=bike_model.find('body', 'frame'),
-                    body2=model.find('body', 'pelvis'),
-                    relpose=list(pose.pelvis_pos) + list(pose.pelvis_quat),
-                    active='true' if spec.seated else 'false', solref=solref)
-  return pose
-
-
 def root_joint_id(physics, prefix: str = 'rider/') -> int:
   """Id of the rider's free joint (dm_control names it 'rider/root/')."""
-  return physics_lib.free_joint_id(physics.model, prefix, 'a rider')
+  return names.free_joint_id(physics.model, prefix, 'a rider')
 
 
 def set_pose(physics, pose, steer: float = 0.0, crank: float = 0.0,
@@ -561,8 +503,8 @@ def set_pose(physics, pose, steer: float = 0.0, crank: float = 0.0,
   bquat = named.data.xquat[bike_prefix + 'frame'].copy()
   root = root_joint_id(physics, prefix)
   adr = physics.model.jnt_qposadr[root]
-  physics.data.qpos[adr:adr + 3] = bpos + _quat_mat(bquat) @ pose.pelvis_pos
-  physics.data.qpos[adr + 3:adr + 7] = _quat_mul(bquat, pose.pelvis_quat)
+  physics.data.qpos[adr:adr + 3] = bpos + quat_mat(bquat) @ pose.pelvis_pos
+  physics.data.qpos[adr + 3:adr + 7] = quat_mul(bquat, pose.pelvis_quat)
   dof = physics.model.jnt_dofadr[root]
   physics.data.qvel[dof:dof + 6] = 0.0
   for name, value in pose.joints.items():

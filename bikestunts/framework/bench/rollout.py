@@ -35,10 +35,10 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
 import mujoco
 import numpy as np
 
-from bikestunts.framework import actions as actions_lib
-from bikestunts.framework import evaluators
-from bikestunts.framework import pose as pose_lib
-from bikestunts.framework import rollout
+from bikestunts.tasks import actions as actions_lib
+from bikestunts.framework.search import evaluators
+from bikestunts.framework.rider import pose as pose_lib
+from bikestunts.tasks import rollout
 
 SECTION = 'bench:rollout'
 GAINS = (3.0, 0.8, 8.0)  # roll, roll rate, handlebar
