@@ -171,8 +171,7 @@ class BikeTask(base.Task):
     self._states = states_lib.lookup(spec.states)
     self._actions = actions_lib.lookup(spec.actions)
     self._terms = rewards_lib.parse(spec.reward, spec.name)
-    tracked = list(spec.states) + [n for t in self._terms
-                                   for n in t.state_names()]
+    tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += list(spec.success.max_mean_abs)
     self._needed = states_lib.lookup(list(dict.fromkeys(tracked)))
     self.control: Optional[rider_control.RiderControl] = None
@@ -224,6 +223,8 @@ class BikeTask(base.Task):
     self.fallen = False
     self.diverged = False
     self._abs_sums = collections.defaultdict(float)
+    self._reward, self._scored_step = 0.0, -1
+    self._term_sums = [0.0] * len(self._terms)
     self._values = self._measure(physics)
 
   def _bind(self, physics: physics_lib.BikePhysics) -> None:
@@ -307,11 +308,23 @@ class BikeTask(base.Task):
         (s.name, vector[k:k + 1]) for k, s in enumerate(self._states))
 
   def get_reward(self, physics) -> float:
+    """This step's reward: the sum of the terms (0 once fallen or diverged).
+
+    Computed once per control step (later calls in the same step return the
+    same value); each term's value is added to its episode sum.
+    """
     del physics
     if self.diverged or self.fallen:
       return 0.0
-    return rewards_lib.evaluate(self._terms, self._values,
-                                self.spec.control_dt)
+    if self._scored_step != self.steps:
+      self._scored_step = self.steps
+      total, values, dt = 0.0, self._values, self.spec.control_dt
+      for k, t in enumerate(self._terms):
+        r = t(values, dt)
+        self._term_sums[k] += r
+        total += r
+      self._reward = total
+    return self._reward
 
   def get_termination(self, physics) -> Optional[float]:
     del physics
@@ -322,6 +335,10 @@ class BikeTask(base.Task):
     return None
 
   # ---- evaluation --------------------------------------------------------
+  def reward_terms(self) -> Dict[str, float]:
+    """Each reward term's sum over the episode so far, by label."""
+    return {t.label: v for t, v in zip(self._terms, self._term_sums)}
+
   def mean_abs(self) -> Dict[str, float]:
     """Episode mean of |state| for the success criteria' states."""
     return {k: v / max(self.steps, 1) for k, v in self._abs_sums.items()}

@@ -1,6 +1,11 @@
 """Reward terms composed in task configs: R = Σ terms (paper eq. 5).
 
-Each config entry names a `term` and its parameters:
+A term is a function registered with `@term`. Its first two arguments are
+the step's state values (name -> value) and the control period Δt; its
+keyword-only parameters are what a config entry sets. Parameters annotated
+`StateName` or `StateNames` name states (checked against Table 1 at config
+time, and measured every step). A config entry names the term and its
+parameters:
 
 * ``{term: upright}``: 1 per step while the cycle has not fallen (eq. 3);
 * ``{term: state, state: pitch, scale: -1}``: scale · X (e.g. R_t = −β);
@@ -10,85 +15,171 @@ Each config entry names a `term` and its parameters:
   scale · X · Δt while the gate state exceeds `above` (the pivot's γ̇Δt);
 * ``{term: inverse, state: handlebar_error, weight: 0.1, eps: 0.1}``:
   the paper's regularizer w / (|X| + ε).
+
+An entry may also set `label`, its name in logs (`reward/<label>` in
+TensorBoard); by default it is the term's name, numbered when a task uses a
+term more than once. A new kind of term is one decorated function here.
 """
 
 from __future__ import annotations
 
+import collections
 import dataclasses
+import inspect
 import math
-from typing import Any, List, Mapping, Sequence
+import typing
+from typing import Any, Callable, Dict, List, Mapping, Sequence
 
 from bikestunts.tasks import states as states_lib
 
-TERMS = ('upright', 'state', 'product', 'gated', 'inverse')
+StateName = typing.NewType('StateName', str)
+StateNames = typing.NewType('StateNames', tuple)
+
+Values = Mapping[str, float]
+TermFn = Callable[..., float]
+
+REGISTRY: Dict[str, TermFn] = {}
 
 
-@dataclasses.dataclass
+def term(fn: TermFn) -> TermFn:
+  """Registers a reward term function under its own name."""
+  REGISTRY[fn.__name__] = fn
+  return fn
+
+
+# ---- the terms ----------------------------------------------------------------
+
+
+@term
+def upright(values: Values, dt: float) -> float:
+  """1 per step while the cycle is up (the task adds nothing once fallen)."""
+  del values, dt
+  return 1.0
+
+
+@term
+def state(values: Values, dt: float, *, state: StateName,  # pylint: disable=redefined-outer-name
+          scale: float = 1.0) -> float:
+  """scale · X."""
+  del dt
+  return scale * values[state]
+
+
+@term
+def product(values: Values, dt: float, *, states: StateNames,
+            scale: float = 1.0) -> float:
+  """scale · Π X over `states`."""
+  del dt
+  return scale * math.prod(values[n] for n in states)
+
+
+@term
+def gated(values: Values, dt: float, *, state: StateName, gate: StateName,  # pylint: disable=redefined-outer-name
+          above: float = 0.0, scale: float = 1.0) -> float:
+  """scale · X · Δt while the `gate` state exceeds `above`, else 0."""
+  if values[gate] > above:
+    return scale * values[state] * dt
+  return 0.0
+
+
+@term
+def inverse(values: Values, dt: float, *, state: StateName,  # pylint: disable=redefined-outer-name
+            weight: float = 1.0, eps: float = 0.1) -> float:
+  """w / (|X| + ε): largest when X is near zero."""
+  del dt
+  return weight / (abs(values[state]) + eps)
+
+
+# ---- configuration ------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
 class Term:
-  """One configured reward term (see the module docstring)."""
-  term: str
-  state: str = ''
-  states: Sequence[str] = ()
-  scale: float = 1.0
-  gate: str = ''
-  above: float = 0.0
-  weight: float = 1.0
-  eps: float = 0.1
+  """One configured reward term.
 
-  def state_names(self) -> List[str]:
-    names = list(self.states) + [n for n in (self.state, self.gate) if n]
-    return names
+  Attributes:
+    name: The registered term's name.
+    label: Its name in logs.
+    params: The keyword arguments the config gave.
+    states: Every state name the term reads.
+  """
+  name: str
+  label: str
+  params: Mapping[str, Any]
+  states: Sequence[str]
+
+  def __call__(self, values: Values, dt: float) -> float:
+    return REGISTRY[self.name](values, dt, **self.params)
+
+
+def _signature(fn: TermFn):
+  """{parameter: (type hint, default)} of a term's keyword-only parameters."""
+  hints = typing.get_type_hints(fn)
+  return {p.name: (hints.get(p.name), p.default)
+          for p in inspect.signature(fn).parameters.values()
+          if p.kind is inspect.Parameter.KEYWORD_ONLY}
 
 
 def parse(config: Sequence[Mapping[str, Any]], task: str) -> List[Term]:
   """Reward terms from a task config, checked at config time.
 
   Raises:
-    ValueError: naming an unknown term, parameter or state and the valid ones.
+    ValueError: naming an unknown term, parameter or state, or a missing
+      parameter, and the valid ones.
   """
-  fields = {f.name for f in dataclasses.fields(Term)}
   terms = []
   for k, entry in enumerate(config):
     entry = dict(entry)
     where = f'task {task!r} reward[{k}]'
-    if entry.get('term') not in TERMS:
-      raise ValueError(f'{where}: unknown term {entry.get("term")!r}; valid '
-                       f'terms: {list(TERMS)}')
-    unknown = sorted(set(entry) - fields)
+    name = entry.pop('term', None)
+    if name not in REGISTRY:
+      raise ValueError(f'{where}: unknown term {name!r}; valid terms: '
+                       f'{sorted(REGISTRY)}')
+    label = entry.pop('label', None)
+    signature = _signature(REGISTRY[name])
+    unknown = sorted(set(entry) - set(signature))
     if unknown:
-      raise ValueError(f'{where}: unknown key(s) {unknown}; valid keys: '
-                       f'{sorted(fields)}')
-    term = Term(**entry)
-    states_lib.lookup(term.state_names(), where)
-    needed = {'state': ['state'], 'gated': ['state', 'gate'],
-              'inverse': ['state'], 'product': ['states']}.get(term.term, [])
-    for key in needed:
-      if not getattr(term, key):
-        raise ValueError(f'{where}: term {term.term!r} needs {key!r}')
-    terms.append(term)
-  return terms
+      raise ValueError(f'{where}: unknown key(s) {unknown} for term {name!r}; '
+                       f'valid keys: {sorted(signature) + ["label", "term"]}')
+    missing = [p for p, (_, default) in signature.items()
+               if default is inspect.Parameter.empty and p not in entry]
+    if missing:
+      raise ValueError(f'{where}: term {name!r} needs {missing}')
+    names = []
+    for p, value in entry.items():
+      hint = signature[p][0]
+      if hint is StateName:
+        names.append(value)
+      elif hint is StateNames:
+        entry[p] = tuple(value)
+        names.extend(value)
+    states_lib.lookup(names, where)
+    terms.append(Term(name=name, label=label, params=entry,
+                      states=tuple(names)))
+  return _labelled(terms, task)
 
 
-def evaluate(terms: Sequence[Term], values: Mapping[str, float],
-             dt: float) -> float:
-  """The reward of one step from precomputed state values.
+def _labelled(terms: List[Term], task: str) -> List[Term]:
+  """Default labels: the term's name, numbered where it repeats."""
+  total = collections.Counter(t.name for t in terms)
+  seen = collections.Counter()
+  out = []
+  for t in terms:
+    seen[t.name] += 1
+    label = t.label or (t.name if total[t.name] == 1
+                        else f'{t.name}_{seen[t.name]}')
+    out.append(dataclasses.replace(t, label=label))
+  labels = [t.label for t in out]
+  repeated = sorted({x for x in labels if labels.count(x) > 1})
+  if repeated:
+    raise ValueError(f'task {task!r} reward: labels must be unique; '
+                     f'repeated: {repeated}')
+  return out
 
-  Args:
-    terms: Parsed terms.
-    values: State name -> value for every state the terms use.
-    dt: Control period, s.
-  """
+
+def evaluate(terms: Sequence[Term], values: Values, dt: float) -> float:
+  """The reward of one step: the sum of the terms, in order."""
   total = 0.0
   for t in terms:
-    if t.term == 'upright':
-      total += 1.0
-    elif t.term == 'state':
-      total += t.scale * values[t.state]
-    elif t.term == 'product':
-      total += t.scale * math.prod(values[n] for n in t.states)
-    elif t.term == 'gated':
-      if values[t.gate] > t.above:
-        total += t.scale * values[t.state] * dt
-    else:  # inverse
-      total += t.weight / (abs(values[t.state]) + t.eps)
+    total += t(values, dt)
   return total

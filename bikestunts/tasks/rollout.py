@@ -31,6 +31,8 @@ class Episode:
     mean_abs: Episode mean |state| for the success criteria' states.
     upright_s: Time up before the fall or divergence (the whole episode if
       neither happened), s.
+    reward_terms: Each reward term's sum over the episode, by label (they
+      add up to `ret` unless the simulation diverged).
   """
   ret: float
   steps: int
@@ -39,6 +41,7 @@ class Episode:
   success: bool
   mean_abs: Dict[str, float]
   upright_s: float
+  reward_terms: Dict[str, float] = dataclasses.field(default_factory=dict)
 
 
 def substeps(physics: physics_lib.BikePhysics, task: task_lib.BikeTask) -> int:
@@ -80,7 +83,8 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
                  diverged=task.diverged, success=task.succeeded(),
                  mean_abs=task.mean_abs(),
                  upright_s=(task.steps - (task.fallen or task.diverged))
-                 * task.spec.control_dt)
+                 * task.spec.control_dt,
+                 reward_terms=task.reward_terms())
 
 
 def episode_seeds(generation_seed: int, count: int) -> list:

@@ -87,7 +87,8 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       best_policy.save(os.path.join(out_dir, 'best.policy'))
       writer.generation(stats, values, eval_time=eval_time, steps=steps,
                         diverged=diverged, failures=failures,
-                        policy=best_policy)
+                        policy=best_policy,
+                        rewards=[i.get('reward') for i in infos])
       extra['wall_time'] = time.time() - start
       checkpoint.save(ckpt_path, {'search': search.state_dict(),
                                   'evaluator': evaluator.state_dict(),

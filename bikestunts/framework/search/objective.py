@@ -61,7 +61,9 @@ class EpisodeObjective:
                 for s in rollout.episode_seeds(
                     generation_seed, self.episodes or task.spec.episodes)]
     info = dict(steps=sum(e.steps for e in episodes),
-                diverged=sum(e.diverged for e in episodes))
+                diverged=sum(e.diverged for e in episodes),
+                reward={k: float(np.mean([e.reward_terms[k] for e in episodes]))
+                        for k in episodes[0].reward_terms})
     return float(np.mean([e.ret for e in episodes])), info
 
 

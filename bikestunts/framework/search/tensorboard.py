@@ -2,8 +2,10 @@
 
 Tags are grouped by prefix: `value/*` (best, mean, median, std, min, max of
 the generation's policy values, best-ever), `network/*` (hidden nodes and
-enabled connections of the best network, species), `perf/*` (evaluation
-time, simulation steps per second), `failures/*`; the best network is drawn
+enabled connections of the best network, species), `reward/<term>` (each
+reward term's sum over an episode, averaged over the generation's episodes:
+the terms' shares of `value/mean`), `perf/*` (evaluation time, simulation
+steps per second), `failures/*`; the best network is drawn
 in the paper's Figure 5 style under `network/best`; hyperparameters go to
 the hparams plugin.
 """
@@ -12,7 +14,7 @@ from __future__ import annotations
 
 import os
 import tempfile
-from typing import Any, Dict, Sequence
+from typing import Any, Dict, Mapping, Optional, Sequence
 
 import numpy as np
 from omegaconf import OmegaConf
@@ -41,6 +43,14 @@ def _hparams(cfg) -> Dict[str, Any]:
   return flat
 
 
+def mean_terms(rewards: Sequence[Optional[Mapping[str, float]]]
+               ) -> Dict[str, float]:
+  """Each term's mean over the candidates that have it."""
+  rewards = [r for r in rewards if r]
+  labels = dict.fromkeys(k for r in rewards for k in r)
+  return {k: float(np.mean([r[k] for r in rewards if k in r])) for k in labels}
+
+
 class RunWriter:
   """Writes one run's per-generation figures.
 
@@ -64,8 +74,22 @@ class RunWriter:
                          0)
 
   def generation(self, stats, values, *, eval_time: float, steps: int,
-                 diverged: int, failures: int, policy=None) -> None:
-    """Writes the figures of one told generation."""
+                 diverged: int, failures: int, policy=None,
+                 rewards: Sequence[Optional[Mapping[str, float]]] = ()
+                 ) -> None:
+    """Writes the figures of one told generation.
+
+    Args:
+      stats: The generation's `GenerationStats`.
+      values: Every candidate's value.
+      eval_time: Wall time of the evaluation, s.
+      steps: Control steps simulated.
+      diverged: Diverged episodes.
+      failures: Failed candidates.
+      policy: The best policy so far (its network is drawn).
+      rewards: Per candidate, each reward term's mean episode sum (None for
+        a failed candidate).
+    """
     g, w = stats.generation, self.writer
     for key in ('best', 'mean', 'median', 'std', 'min', 'max', 'best_ever'):
       w.add_scalar(f'value/{key}', getattr(stats, key), g)
@@ -78,6 +102,8 @@ class RunWriter:
                       'network/enabled_connections')):
       if getattr(stats, key) is not None:
         w.add_scalar(tag, getattr(stats, key), g)
+    for label, value in mean_terms(rewards).items():
+      w.add_scalar(f'reward/{label}', value, g)
     w.add_scalar('perf/eval_time_s', eval_time, g)
     w.add_scalar('perf/sim_steps_per_s', steps / max(eval_time, 1e-9), g)
     w.add_scalar('failures/diverged_episodes', diverged, g)
