@@ -159,3 +159,27 @@ def test_play_runs_a_trained_policy_file(tmp_path):
   summary = json.loads(out.stdout.strip().splitlines()[-1])
   assert summary['upright_s'] == pytest.approx(0.5)
   assert summary['max_attach_err_m'] < 0.01
+
+
+def test_one_balance_law_steers_into_the_lean():
+  """BalancePD, the scripted motions and the bench's hand policy share
+  LeanSteer: right lean (roll > 0) steers right (handlebar < 0), bounded."""
+  from bikestunts.framework.bench import rollout as bench_rollout  # pylint: disable=import-outside-toplevel
+  from bikestunts.framework.rider import scripted  # pylint: disable=import-outside-toplevel
+  law = controllers.LeanSteer()
+  assert law(0.1, 0.0) == pytest.approx(-0.3)
+  assert law(0.0, -0.5) == pytest.approx(0.4)
+  assert law(1.0, 1.0) == -0.5 and law(-1.0, -1.0) == 0.5
+  physics = _physics('road')
+  rider_control.start_riding(physics, 4.0, roll=0.05, roll_rate=0.2)
+  expected = -(3.0 * physics.roll() + 0.8 * physics.roll_rate())
+  assert expected < 0
+  assert controllers.BalancePD()(physics).handlebar == pytest.approx(expected)
+  assert scripted.balance_handlebar(physics) == pytest.approx(expected)
+  # The bench policy's steer rate is zero on the law's target, and steers
+  # toward it otherwise.
+  gains = bench_rollout.GAINS
+  assert bench_rollout.pd_action(gains, expected, physics.roll(),
+                                 physics.roll_rate()) == 0.0
+  assert bench_rollout.pd_action(gains, expected + 0.01, physics.roll(),
+                                 physics.roll_rate()) < 0

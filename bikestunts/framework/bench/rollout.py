@@ -37,11 +37,14 @@ import numpy as np
 
 from bikestunts.tasks import actions as actions_lib
 from bikestunts.framework.search import evaluators
+from bikestunts.framework.rider import controllers
 from bikestunts.framework.rider import pose as pose_lib
 from bikestunts.tasks import rollout
 
 SECTION = 'bench:rollout'
-GAINS = (3.0, 0.8, 8.0)  # roll, roll rate, handlebar
+# (roll, roll rate) of the balance law, then the handlebar tracking gain.
+GAINS = (controllers.LeanSteer.roll_gain, controllers.LeanSteer.roll_rate_gain,
+         8.0)
 
 
 def default_config() -> dict:
@@ -58,11 +61,13 @@ def pd_action(gains: Sequence[float], handlebar: float, roll: float,
               roll_rate: float) -> float:
   """Normalized steer-rate action of the hand PD balance policy.
 
-  Steers into the lean: handlebar target -(k_roll roll + k_rate roll_rate),
-  tracked at rate k_bar x error, over the action's ±3 rad/s range.
+  Steers into the lean (`controllers.LeanSteer`, unbounded): handlebar
+  target -(k_roll roll + k_rate roll_rate), tracked at rate k_bar x error,
+  over the action's ±3 rad/s range.
   """
   k_roll, k_rate, k_bar = gains
-  u = k_bar * (-(k_roll * roll + k_rate * roll_rate) - handlebar) / 3.0
+  target = controllers.LeanSteer(k_roll, k_rate, None)(roll, roll_rate)
+  u = k_bar * (target - handlebar) / 3.0
   return min(max(u, -1.0), 1.0)
 
 

@@ -22,11 +22,13 @@ import numpy as np
 
 from bikestunts.framework.sim import physics as physics_lib
 from bikestunts.framework.rider import control as rc
+from bikestunts.framework.rider import controllers
 from bikestunts.framework.sim import scene as scene_lib
 from bikestunts.framework import config as config_lib
 
 P = physics_lib.P
 PhysicsOrBike = Union[physics_lib.BikePhysics, str]
+_BALANCE = controllers.LeanSteer()
 
 
 def make_physics(bike: str = 'bmx', terrain: str = 'flat',
@@ -55,9 +57,8 @@ def _physics(physics_or_bike: PhysicsOrBike) -> physics_lib.BikePhysics:
 
 
 def balance_handlebar(physics: physics_lib.BikePhysics) -> float:
-  """The lean-steering balance controller: turn into the lean, rad."""
-  return float(np.clip(-(3.0 * physics.roll() + 0.8 * physics.roll_rate()),
-                       -0.5, 0.5))
+  """The project's balance law (`controllers.LeanSteer`), rad."""
+  return float(_BALANCE(physics.roll(), physics.roll_rate()))
 
 
 def wheel_height(physics: physics_lib.BikePhysics,
