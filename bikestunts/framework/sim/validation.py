@@ -334,8 +334,9 @@ What we measured:
   or raising `impratio` does not remove it.
 * With the direct form (−stiffness, −damping) the error is governed by the
   damping, which also sets how strongly the friction rows resist slip:
-  damping 3000 at a 0.5 ms timestep matches every eigenvalue within 0.25%;
-  damping 300 leaves castering 10% fast at 10 m/s.
+  damping 3000 at a 0.5 ms timestep matches every eigenvalue within 0.7%,
+  and within 0.25% away from the capsize root's zero crossing at 6 m/s
+  (first table); damping 300 leaves castering 10% fast at 10 m/s.
 * Damping × timestep must stay below about 1.5 or the contact goes unstable.
   At the everyday 2 ms timestep the bike configs use (−2·10⁴, −700): weave
   and castering stay within 1%, capsize within 2% except near its zero
