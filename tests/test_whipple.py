@@ -5,6 +5,8 @@ parameters, independently of the constants in `validation.py`.
 """
 
 import math
+import os
+import re
 
 import numpy as np
 import pytest
@@ -29,6 +31,38 @@ def oracle_modes(speed):
   weave = [z for z in lam if z.imag > 1e-9][0]
   reals = sorted(z.real for z in lam if abs(z.imag) <= 1e-9)
   return dict(weave=weave, capsize=reals[-1], castering=reals[0])
+
+
+REFERENCE = os.path.join(os.path.dirname(__file__), '..', 'docs', 'reference',
+                         'whipple-benchmark.md')
+
+
+def _reference_table():
+  """{speed: (weave, capsize, castering)} from the project's copy of the
+  benchmark's eigenvalue table (Meijaard et al. 2007, Table 2)."""
+  number = r'(-?\d+\.\d+)'
+  row = re.compile(rf'^\| (\d+) \| {number} ± {number}i \| {number} \| '
+                   rf'{number} \|$'.replace('-?', '[−-]?'), re.M)
+  text = open(REFERENCE, encoding='utf-8').read()
+  table = {}
+  for m in row.finditer(text):
+    v, *parts = [float(x.replace('−', '-')) for x in m.groups()]
+    table[v] = (complex(parts[0], parts[1]), parts[2], parts[3])
+  return text, table
+
+
+def test_the_cited_reference_is_the_one_tested():
+  """docs/reference/whipple-benchmark.md, which the docs and configs cite,
+  holds the benchmark table and critical speeds the validation uses."""
+  text, table = _reference_table()
+  assert sorted(table) == SPEEDS
+  for v, (weave, capsize, castering) in table.items():
+    ours = validation.benchmark_modes(v)
+    assert abs(ours['weave'] - weave) < 1e-9, v
+    assert abs(ours['capsize'] - capsize) < 1e-9, v
+    assert abs(ours['castering'] - castering) < 1e-9, v
+  assert f'v_w = {validation.WEAVE_SPEED}' in text
+  assert f'v_c = {validation.CAPSIZE_SPEED}' in text
 
 
 def test_reference_constants_match_oracle():

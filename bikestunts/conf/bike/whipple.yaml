@@ -1,5 +1,5 @@
 # Meijaard et al. (2007) benchmark bicycle, exact parameters
-# (shared/reference/whipple-benchmark.md). MuJoCo axes: x forward, y left,
+# (docs/reference/whipple-benchmark.md). MuJoCo axes: x forward, y left,
 # z up, so heights are positive and the xz inertia products change sign.
 # Knife-edge wheels (ellipsoids 2 mm wide), no drivetrain, no brakes.
 name: whipple
