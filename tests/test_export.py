@@ -11,6 +11,7 @@ import numpy as np
 from omegaconf import OmegaConf
 from dm_control import mjcf
 
+from bikestunts.framework.apps import export as export_lib
 from bikestunts.framework.sim import scene as scene_lib
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
@@ -57,6 +58,7 @@ def test_export_loads_standalone(tmp_path, bike, terrain):
   assert model.opt.timestep == pytest.approx(0.002)
   np.testing.assert_allclose(model.hfield_data, reference.hfield_data,
                              atol=1e-6)  # height fields travel inline
+  assert model.nkey == 0  # no rider, no riding keyframe
 
 
 def test_unknown_bike_lists_choices(tmp_path):
@@ -73,3 +75,75 @@ def test_missing_out_fails_clearly(tmp_path):
   assert result.returncode != 0
   assert 'out=' in result.stderr
   assert list(tmp_path.iterdir()) == []
+
+
+def _gaps(model, data):
+  """Hand-grip and foot-pedal distances (m) by site name (the unicycle has
+  no grips)."""
+  gaps = {}
+  for name in ('grip_left', 'grip_right', 'pedal_left', 'pedal_right'):
+    if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, 'bike/' + name) >= 0:
+      gaps[name] = float(np.linalg.norm(data.site('rider/' + name).xpos
+                                        - data.site('bike/' + name).xpos))
+  return gaps
+
+
+@pytest.mark.parametrize('bike,terrain', [
+    ('road', 'flat'), ('bmx', 'slope'), ('high_wheeler', 'flat'),
+    ('unicycle', 'flat')])
+def test_export_opens_ready_to_ride(tmp_path, bike, terrain):
+  scene = scene_lib.build(_load('bike', bike), _load('terrain', terrain),
+                          _load('rider', 'adult'))
+  built = scene.model.to_xml_string()
+  path = export_lib.export(scene, str(tmp_path / 'scene.xml'))
+  assert scene.model.to_xml_string() == built  # training's model unchanged
+  model = mujoco.MjModel.from_xml_path(path)
+  data = mujoco.MjData(model)
+  mujoco.mj_forward(model, data)
+  assert min(_gaps(model, data).values()) > 0.1  # qpos0: off the cycle
+  assert model.nkey == 1 and model.key(0).name == 'riding'
+
+  mujoco.mj_resetDataKeyframe(model, data, 0)
+  mujoco.mj_forward(model, data)
+  gaps = _gaps(model, data)
+  pedals = ['pedal_left', 'pedal_right']
+  assert sorted(gaps) == (pedals if bike == 'unicycle'
+                          else ['grip_left', 'grip_right'] + pedals)
+  assert max(gaps.values()) < 1e-6
+  # Every active equality holds: grips, pedals, the seat weld and the chain.
+  rows = data.efc_type[:data.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+  assert rows.sum() >= 3 * len(gaps) + 6
+  assert np.abs(data.efc_pos[:data.nefc][rows]).max() < 1e-9
+  # ctrl holds the pose: every servo's target is its joint's angle.
+  joints = model.actuator_trnid[:, 0]
+  assert model.nu > 0
+  np.testing.assert_array_equal(data.ctrl,
+                                data.qpos[model.jnt_qposadr[joints]])
+
+  # 1 s on a stand (the frame welded to the world): hands and feet stay on.
+  spec = mujoco.MjSpec.from_file(path)
+  stand = spec.add_equality()
+  stand.name, stand.type = 'stand', mujoco.mjtEq.mjEQ_WELD
+  stand.objtype, stand.name1 = mujoco.mjtObj.mjOBJ_BODY, 'bike/frame'
+  model = spec.compile()
+  data = mujoco.MjData(model)
+  mujoco.mj_resetDataKeyframe(model, data, 0)
+  worst = 0.0
+  for _ in range(int(round(1.0 / model.opt.timestep))):
+    mujoco.mj_step(model, data)
+    worst = max(worst, *_gaps(model, data).values())
+  assert np.all(np.isfinite(data.qpos))
+  assert worst < 0.005, worst
+
+
+def test_export_cli_writes_the_riding_keyframe(tmp_path):
+  result = _run(['bike=road', 'terrain=flat', 'rider=adult',
+                 'out=scene.xml'], cwd=tmp_path)
+  assert result.returncode == 0, result.stderr
+  model = mujoco.MjModel.from_xml_path(str(tmp_path / 'scene.xml'))
+  assert model.key(0).name == 'riding'
+  scene = scene_lib.build(_load('bike', 'road'), _load('terrain', 'flat'),
+                          _load('rider', 'adult'))
+  key = scene_lib.riding_keyframe(scene)
+  np.testing.assert_array_equal(model.key_qpos[0], key['qpos'])
+  np.testing.assert_array_equal(model.key_ctrl[0], key['ctrl'])

@@ -24,6 +24,11 @@ from bikestunts.framework.sim import scene as scene_lib
 def export(scene: scene_lib.Scene, path: str) -> str:
   """Writes `scene` to `path` as a standalone MJCF file.
 
+  A scene with a rider gets a first keyframe, 'riding', with the rider on
+  the cycle in its default riding pose (`scene.riding_keyframe`), so that
+  `mj_resetDataKeyframe(model, data, 0)` opens it ready to ride. Without a
+  rider the file has no keyframe. `scene` itself is left as built.
+
   Returns:
     The absolute path written.
 
@@ -31,7 +36,14 @@ def export(scene: scene_lib.Scene, path: str) -> str:
     ValueError: if the model references asset files (it could not stand
       alone).
   """
-  xml, assets = scene_lib.to_xml(scene)
+  values = scene_lib.riding_keyframe(scene)
+  key = None if values is None else scene.model.keyframe.insert(
+      'key', 0, name=scene_lib.RIDING_KEY, **values)
+  try:
+    xml, assets = scene_lib.to_xml(scene)
+  finally:
+    if key is not None:
+      key.remove()
   if assets:
     raise ValueError(f'the scene references asset files {sorted(assets)}; '
                      'export needs builtin textures and inline data')

@@ -204,6 +204,28 @@ def _add_follow_camera(bike_model: mjcf.RootElement,
             xyaxes=list(right) + list(up), fovy=45)
 
 
+RIDING_KEY = 'riding'
+
+
+def riding_keyframe(scene: Scene) -> Optional[dict]:
+  """The scene's default riding pose as keyframe values, for export.
+
+  The model's qpos0 is the rider's standing zero pose away from the cycle;
+  this is the state `rider.model.set_pose` makes of it: the cycle at its
+  start pose with steer and crank at zero (the driven wheel consistent with
+  the chain), the rider on it in `scene.rider_pose`, at rest.
+
+  Returns:
+    {'qpos': ..., 'ctrl': ...} (ctrl: the servo targets of the pose) for a
+    `<key>`, or None for a scene without a rider.
+  """
+  if scene.rider_pose is None:
+    return None
+  physics = mjcf.Physics.from_mjcf_model(scene.model)  # a copy to pose
+  rider_lib.set_pose(physics, scene.rider_pose)
+  return {'qpos': physics.data.qpos.copy(), 'ctrl': physics.data.ctrl.copy()}
+
+
 def to_xml(scene: Scene) -> tuple[str, dict]:
   """The scene as an MJCF string and its assets (file name -> bytes)."""
   return scene.model.to_xml_string(), scene.model.get_assets()
