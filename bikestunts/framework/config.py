@@ -3,12 +3,57 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import typing
 from typing import Any, Mapping
 
 import yaml
 from dm_control import mjcf
+
+
+class ConfigError(ValueError):
+  """A config value that cannot run.
+
+  The message names the key, the bad value and what is valid; the apps print
+  it as one line (`bikestunts.framework.apps.cli`).
+  """
+
+
+def show(value: Any) -> str:
+  """A config value as the command line spells it ('abc', 3, null, true)."""
+  if value is None:
+    return 'null'
+  if isinstance(value, bool):
+    return str(value).lower()
+  if isinstance(value, str):
+    return repr(value)
+  return str(value)
+
+
+def check_int(key: str, value: Any, minimum: typing.Optional[int] = None) -> int:
+  """Returns `value` if it is an integer (not a bool) >= `minimum`.
+
+  Raises:
+    ConfigError: naming `key`, the value and the valid range.
+  """
+  if (isinstance(value, bool) or not isinstance(value, int)
+      or (minimum is not None and value < minimum)):
+    valid = 'an integer' if minimum is None else f'an integer >= {minimum}'
+    raise ConfigError(f'{key}={show(value)}: must be {valid}')
+  return value
+
+
+def check_positive(key: str, value: Any) -> float:
+  """Returns `value` as a float if it is a finite number > 0.
+
+  Raises:
+    ConfigError: naming `key` and the value.
+  """
+  if (isinstance(value, bool) or not isinstance(value, (int, float))
+      or not math.isfinite(value) or value <= 0):
+    raise ConfigError(f'{key}={show(value)}: must be a number > 0')
+  return float(value)
 
 
 def new_model(name: str) -> mjcf.RootElement:
@@ -46,6 +91,10 @@ def _unwrap_optional(tp):
   return tp
 
 
+def _is_unset(value) -> bool:
+  return isinstance(value, str) and value == '???'
+
+
 def from_mapping(cls, data: Mapping[str, Any], context: str):
   """Builds dataclass `cls` from a mapping, recursing into nested dataclasses.
 
@@ -58,17 +107,20 @@ def from_mapping(cls, data: Mapping[str, Any], context: str):
     An instance of `cls`.
 
   Raises:
-    ValueError: on an unknown key (the message lists the valid ones) or a
+    ConfigError: on an unknown key (the message lists the valid ones) or a
       missing required field.
   """
   if not isinstance(data, Mapping):
-    raise ValueError(f'{context}: expected a mapping for {cls.__name__}, '
+    raise ConfigError(f'{context}: expected a mapping for {cls.__name__}, '
                      f'got {type(data).__name__}')
+  # A mandatory value left unset (OmegaConf's ???, e.g. conf/task_base.yaml)
+  # is the string '???' after to_container: not given.
+  data = {k: v for k, v in data.items() if not _is_unset(v)}
   hints = typing.get_type_hints(cls)
   fields = {f.name: f for f in dataclasses.fields(cls)}
   unknown = sorted(set(data) - set(fields))
   if unknown:
-    raise ValueError(f'{context}: unknown key(s) {unknown} for '
+    raise ConfigError(f'{context}: unknown key(s) {unknown} for '
                      f'{cls.__name__}; valid keys: {sorted(fields)}')
   kwargs = {}
   for name, value in data.items():
@@ -80,7 +132,7 @@ def from_mapping(cls, data: Mapping[str, Any], context: str):
              if n not in kwargs and f.default is dataclasses.MISSING
              and f.default_factory is dataclasses.MISSING]
   if missing:
-    raise ValueError(f'{context}: missing required key(s) {missing} for '
+    raise ConfigError(f'{context}: missing required key(s) {missing} for '
                      f'{cls.__name__}')
   return cls(**kwargs)
 
@@ -98,10 +150,10 @@ def load_config(group: str, name: str) -> dict:
   """Loads `conf/<group>/<name>.yaml` as plain data, without Hydra.
 
   Raises:
-    ValueError: if there is no such config; the message lists valid names.
+    ConfigError: if there is no such config; the message lists valid names.
   """
   names = config_names(group)
   if name not in names:
-    raise ValueError(f'unknown {group} {name!r}; valid: {names}')
+    raise ConfigError(f'unknown {group} {name!r}; valid: {names}')
   with open(os.path.join(CONF_DIR, group, f'{name}.yaml')) as f:
     return yaml.safe_load(f)

@@ -142,9 +142,28 @@ class TaskSpec:
     cfg = config_lib.to_plain(cfg)
     context = f"task {cfg.get('name')!r}"
     spec = config_lib.from_mapping(cls, cfg, context)
+    config_lib.check_int('task.horizon', spec.horizon, 1)
+    config_lib.check_positive('task.control_dt', spec.control_dt)
+    config_lib.check_int('task.episodes', spec.episodes, 1)
+    for key in ('states', 'actions'):
+      if isinstance(getattr(spec, key), str) or not getattr(spec, key):
+        raise config_lib.ConfigError(
+            f'task.{key}={config_lib.show(getattr(spec, key))}: must be a '
+            f'non-empty list of names, e.g. task.{key}=[a,b]')
     spec.commands = {k: config_lib.from_mapping(Schedule, v,
                                                 f'{context}.commands.{k}')
                      for k, v in dict(spec.commands).items()}
+    for k, s in spec.commands.items():  # else the episode fails (or hangs)
+      if s.kind not in ('constant', 'piecewise'):
+        raise config_lib.ConfigError(
+            f'task.commands.{k}.kind={config_lib.show(s.kind)}: must be '
+            "'constant' or 'piecewise'")
+      if s.kind == 'piecewise' and not (
+          isinstance(s.hold, (list, tuple)) and len(s.hold) == 2
+          and 0 < s.hold[0] <= s.hold[1]):
+        raise config_lib.ConfigError(
+            f'task.commands.{k}.hold={config_lib.show(s.hold)}: must be '
+            '[min, max] seconds with 0 < min <= max')
     valid = ('handlebar', 'pitch', 'rear_wheel_speed', 'front_wheel_speed')
     unknown = sorted(set(spec.commands) - set(valid))
     if unknown:

@@ -8,11 +8,13 @@ skips dm_env's TimeStep and observation dictionaries.
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
 from dm_control.rl import control
 
+from bikestunts.framework import config as config_lib
 from bikestunts.framework.sim import physics as physics_lib
 from bikestunts.framework.sim import scene as scene_lib
 from bikestunts.tasks import base as task_lib
@@ -87,6 +89,24 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
                  reward_terms=task.reward_terms())
 
 
+def check_control_dt(control_dt: float, timestep: float,
+                     key: str = 'task.control_dt') -> int:
+  """Physics steps per control step; raises ConfigError unless `control_dt`
+  is a whole number (>= 1) of `timestep`s (the control layer steps the
+  physics in whole steps, so any other period would silently change)."""
+  config_lib.check_positive('sim.timestep', timestep)
+  config_lib.check_positive(key, control_dt)
+  ratio = control_dt / timestep
+  steps = round(ratio)
+  if steps < 1 or abs(ratio - steps) > 1e-6 * ratio:
+    near = sorted({max(1, math.floor(ratio)), max(1, math.ceil(ratio))})
+    raise config_lib.ConfigError(
+        f'{key}={control_dt:g} is {ratio:g} physics steps of sim.timestep='
+        f'{timestep:g}; it must be a whole number of them, e.g. '
+        + ' or '.join(f'{key}={n * timestep:g}' for n in near))
+  return steps
+
+
 def episode_seeds(generation_seed: int, count: int) -> list:
   """The K initial-state seeds of one generation (shared by all candidates)."""
   seq = np.random.SeedSequence(generation_seed)
@@ -99,6 +119,7 @@ def build(cfg: Mapping[str, Any], decorate: bool = False):
   spec = task_lib.TaskSpec.from_config(cfg['task'])
   scene = scene_lib.build(cfg['bike'], cfg['terrain'], rider=cfg['rider'],
                           sim=cfg.get('sim'), decorate=decorate)
+  check_control_dt(spec.control_dt, scene.sim.timestep)
   physics = physics_lib.BikePhysics.from_scene(scene)
   task = task_lib.BikeTask(spec)
   task.check(physics)
