@@ -1,12 +1,15 @@
 """Tasks: specs match Table 3, rewards match hand computation, termination."""
 
 import math
+import os
 
 import numpy as np
 import pytest
+import yaml
 from hydra import compose, initialize_config_module
 
 from bikestunts.tasks import actions as actions_lib
+from bikestunts.tasks import base as task_lib
 from bikestunts.tasks import rewards as rewards_lib
 from bikestunts.tasks import rollout
 from bikestunts.framework import config as config_lib
@@ -51,6 +54,22 @@ def _cfg(*overrides):
 def test_every_table_3_task_has_a_config():
   assert set(TABLE_3) <= set(TASKS)
   assert len(states_lib.STATES) == 25 and len(actions_lib.ACTIONS) == 14
+
+
+def test_every_task_starts_from_task_base():
+  # conf/task_base.yaml holds what the tasks share; it is not a task.
+  assert 'task_base' not in TASKS
+  for name in TASKS:
+    with open(os.path.join(config_lib.CONF_DIR, 'task', f'{name}.yaml')) as f:
+      assert yaml.safe_load(f)['defaults'][0] == '/task_base', name
+
+
+@pytest.mark.parametrize('key', ['name', 'states', 'actions', 'reward'])
+def test_a_task_must_set_what_task_base_leaves_unset(key):
+  cfg = _cfg(f'task.{key}=???')
+  with pytest.raises(ValueError,
+                     match=rf"missing required key\(s\) \['{key}'\]"):
+    task_lib.TaskSpec.from_config(cfg.task)
 
 
 @pytest.mark.parametrize('name', sorted(TABLE_3))

@@ -100,7 +100,7 @@ def from_mapping(cls, data: Mapping[str, Any], context: str):
 
   Args:
     cls: A dataclass type.
-    data: Field values; missing fields take their defaults.
+    data: Field values; missing (or '???') fields take their defaults.
     context: Prefix for error messages, e.g. "bike 'road'".
 
   Returns:

@@ -2,19 +2,15 @@
 # Back hop (balance-driven): balance on the rear wheel with small hops,
 # moving the pelvis.
 defaults:
+  - /task_base
   - override /bike: bmx
   - override /terrain: flat
 
 rider:
-  torque_limits:   # Table 4, back hop (N m)
+  torque_limits:   # Table 4, back hop (N m; the rest as in task_base)
     wrist: 250.0
     elbow: 500.0
     scapula: 500.0
-    shoulder: 550.0
-    pelvis: 2000.0
-    hip: 500.0
-    knee: 500.0
-    ankle: 500.0
 
 task:
   name: back_hop
@@ -23,11 +19,7 @@ task:
   reward:
     - {term: upright}
     - {term: inverse, state: pitch_error, weight: 0.05, eps: 0.1}
-  horizon: 1000          # control steps of 0.01 s
-  control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
   initial: {speed: 0.5, speed_noise: 0.1, roll_noise: 0.02, roll_rate_noise: 0.2}
   commands:
     pitch: {kind: constant, value: 0.4}
   rider: {seated: false, wheel_speed: 0.0}
-  termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}

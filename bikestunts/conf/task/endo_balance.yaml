@@ -2,19 +2,14 @@
 # Balancing an endo on the front wheel (balance-driven): front brake and
 # steering keep the pitch near the desired (negative) pitch.
 defaults:
+  - /task_base
   - override /bike: bmx
   - override /terrain: slope
 
 rider:
-  torque_limits:   # Table 4, endo (N m)
-    wrist: 50.0
+  torque_limits:   # Table 4, endo (N m; the rest as in task_base)
     elbow: 100.0
     scapula: 100.0
-    shoulder: 550.0
-    pelvis: 2000.0
-    hip: 500.0
-    knee: 500.0
-    ankle: 500.0
 
 task:
   name: endo_balance
@@ -23,11 +18,7 @@ task:
   reward:
     - {term: upright}
     - {term: inverse, state: pitch_error, weight: 0.05, eps: 0.1}
-  horizon: 1000          # control steps of 0.01 s
-  control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
   initial: {speed: 3.0, speed_noise: 0.3, roll_noise: 0.02, roll_rate_noise: 0.2}
   commands:
     pitch: {kind: constant, value: -0.25}
   rider: {seated: false}
-  termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}

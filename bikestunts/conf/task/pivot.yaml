@@ -2,19 +2,15 @@
 # Front wheel pivot (momentum-driven): turn while the rear wheel is up,
 # R_t1 = γ̇Δt if h_r > 0.01 m, then stay upright.
 defaults:
+  - /task_base
   - override /bike: bmx
   - override /terrain: flat
 
 rider:
-  torque_limits:   # Table 4, front wheel pivot (N m)
+  torque_limits:   # Table 4, front wheel pivot (N m; the rest as in task_base)
     wrist: 250.0
     elbow: 500.0
     scapula: 500.0
-    shoulder: 550.0
-    pelvis: 2000.0
-    hip: 500.0
-    knee: 500.0
-    ankle: 500.0
 
 task:
   name: pivot
@@ -24,10 +20,5 @@ task:
     - {term: gated, state: yaw_rate, gate: rear_tire_height, above: 0.01, scale: 1.0}
     - {term: upright}
   horizon: 300          # control steps of 0.01 s
-  control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
   initial: {speed: 3.0, speed_noise: 0.2, roll_noise: 0.0, roll_rate_noise: 0.0}
-  commands:
-    {}
   rider: {seated: false}
-  termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}

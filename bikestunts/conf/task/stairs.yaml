@@ -1,19 +1,10 @@
 # @package _global_
 # Riding down a staircase (0.15 m steps) with the balance and steering task.
+# Table 4, staircase: task_base's torque limits.
 defaults:
+  - /task_base
   - override /bike: road
   - override /terrain: stairs
-
-rider:
-  torque_limits:   # Table 4, staircase (N m)
-    wrist: 50.0
-    elbow: 150.0
-    scapula: 200.0
-    shoulder: 550.0
-    pelvis: 2000.0
-    hip: 500.0
-    knee: 500.0
-    ankle: 500.0
 
 task:
   name: stairs
@@ -22,11 +13,6 @@ task:
   reward:
     - {term: upright}
     - {term: inverse, state: handlebar_error, weight: 0.05, eps: 0.1}
-  horizon: 1000          # control steps of 0.01 s
-  control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
   initial: {speed: 4.0, speed_noise: 0.5, roll_noise: 0.03, roll_rate_noise: 0.3}
   commands:
     handlebar: {kind: piecewise, value: 0.0, low: -0.2, high: 0.2, hold: [2.0, 4.0], start: 1.0}
-  rider: {seated: true}
-  termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}

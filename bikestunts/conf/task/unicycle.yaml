@@ -2,17 +2,17 @@
 # Riding a unicycle (balance-driven): pedalling for fore-aft balance,
 # twisting the upper body (χ) to steer and keep lateral balance.
 defaults:
+  - /task_base
   - override /bike: unicycle
   - override /terrain: flat
   - override /rider: clown       # the paper's figure 11
 
 rider:
-  torque_limits:   # Table 4, unicycle (N m)
+  torque_limits:   # Table 4, unicycle (N m; pelvis as in task_base)
     wrist: 10.0
     elbow: 100.0
     scapula: 100.0
     shoulder: 150.0
-    pelvis: 2000.0
     hip: 100.0
     knee: 100.0
     ankle: 60.0
@@ -24,11 +24,6 @@ task:
   reward:
     - {term: upright}
     - {term: inverse, state: rear_wheel_speed_error, weight: 0.05, eps: 0.1}
-  horizon: 1000          # control steps of 0.01 s
-  control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
   initial: {speed: 2.0, speed_noise: 0.2, roll_noise: 0.02, roll_rate_noise: 0.2}
   commands:
     rear_wheel_speed: {kind: constant, value: 2.0}
-  rider: {seated: true}
-  termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}

@@ -2,17 +2,16 @@
 # Wheelie (balance-driven): balance on the rear wheel at the desired pitch
 # with pedalling and a sideways lean of the upper body.
 defaults:
+  - /task_base
   - override /bike: bmx
   - override /terrain: flat
 
 rider:
-  torque_limits:   # Table 4, wheelie (N m)
+  torque_limits:   # Table 4, wheelie (N m; the rest as in task_base)
     wrist: 10.0
     elbow: 100.0
     scapula: 100.0
     shoulder: 150.0
-    pelvis: 2000.0
-    hip: 500.0
     knee: 100.0
     ankle: 60.0
 
@@ -23,11 +22,6 @@ task:
   reward:
     - {term: upright}
     - {term: inverse, state: pitch_error, weight: 0.05, eps: 0.1}
-  horizon: 1000          # control steps of 0.01 s
-  control_dt: 0.01
-  episodes: 3            # K initial states per evaluation
   initial: {speed: 3.0, speed_noise: 0.3, roll_noise: 0.02, roll_rate_noise: 0.2}
   commands:
     pitch: {kind: constant, value: 0.35}
-  rider: {seated: true}
-  termination: {max_roll: 0.8, max_pitch: 1.2, ground_contact: true}
