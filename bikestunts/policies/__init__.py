@@ -4,10 +4,12 @@ All policies return normalized actions in [-1, 1]; see `base.Policy`.
 """
 
 import dataclasses
+import inspect
 from typing import Any, Callable, Optional
 
 import numpy as np
 
+from bikestunts.framework import config as config_lib
 from bikestunts.policies.base import FAMILIES, FixedSizePolicy, Policy, load
 from bikestunts.policies.composite import CompositePolicy
 from bikestunts.policies.linear import LinearPolicy
@@ -53,6 +55,43 @@ def make_template(cfg, num_obs, num_actions) -> FixedSizePolicy:
                         float(_get(cfg, 'horizon', 1.0)), num_obs=num_obs)
   raise ValueError(f'{family!r} is not a fixed-size family '
                    "(linear, mlp, spline)")
+
+
+# Keys of each family's config besides `family` (conf/policy/*.yaml); NEAT's
+# are make_neat_config's mutation settings (the rest are algo settings).
+CONFIG_KEYS = {
+    'linear': (),
+    'mlp': ('hidden', 'seed'),
+    'spline': ('points_per_action', 'horizon'),
+    'composite': ('first', 'second', 'switch', 'first_obs', 'second_obs'),
+    'neat': tuple(n for n, p in inspect.signature(
+        make_neat_config).parameters.items()
+                  if p.kind == p.KEYWORD_ONLY and n not in (
+                      'pop_size', 'survival_threshold',
+                      'structural_mutation')),
+}
+
+
+def check_config(cfg, where: str = 'policy') -> None:
+  """Raises ConfigError for an unknown family or key in a policy config."""
+  family = _get(cfg, 'family')
+  if family not in CONFIG_KEYS:
+    raise config_lib.ConfigError(
+        f'{where}.family={config_lib.show(family)}: unknown policy family; '
+        f'valid: {sorted(CONFIG_KEYS)}')
+  unknown = sorted(set(cfg) - {'family', *CONFIG_KEYS[family]})
+  if unknown:
+    raise config_lib.ConfigError(
+        f'{where}: unknown key(s) {unknown} for family {family}; valid: '
+        f'{sorted(CONFIG_KEYS[family])}')
+  for part in ('first', 'second') if family == 'composite' else ():
+    sub = _get(cfg, part)
+    if not hasattr(sub, 'keys') or _get(sub, 'family') not in (
+        'linear', 'mlp', 'spline'):
+      raise config_lib.ConfigError(
+          f'{where}.{part}: must be a linear, mlp or spline policy config '
+          f'(got {config_lib.show(sub)})')
+    check_config(sub, f'{where}.{part}')
 
 
 def make_policy_factory(cfg, num_obs, num_actions) -> PolicyFactory:
@@ -105,4 +144,4 @@ def make_policy_factory(cfg, num_obs, num_actions) -> PolicyFactory:
 __all__ = ['FAMILIES', 'Policy', 'FixedSizePolicy', 'load', 'CompositePolicy',
            'LinearPolicy', 'MLPPolicy', 'NeatPolicy', 'SplinePolicy',
            'make_neat_config', 'make_policy_factory', 'make_template',
-           'PolicyFactory']
+           'PolicyFactory', 'CONFIG_KEYS', 'check_config']

@@ -19,6 +19,7 @@ import logging
 import math
 import multiprocessing
 import os
+import signal
 import traceback
 
 logger = logging.getLogger(__name__)
@@ -43,6 +44,12 @@ def _evaluate_chunk(objective, candidates, generation_seed):
     except Exception:  # pylint: disable=broad-except
       results.append((None, traceback.format_exc(), None))
   return results
+
+
+def _ignore_sigint():
+  """Pool worker initializer: Ctrl-C reaches the whole process group, and
+  only the main process handles it (it closes the pool)."""
+  signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def chunk(items, num_chunks):
@@ -192,7 +199,7 @@ class ProcessEvaluator(Evaluator):
     if self._pool is None:
       self._pool = futures.ProcessPoolExecutor(
           self.workers, mp_context=multiprocessing.get_context(
-              self.start_method))
+              self.start_method), initializer=_ignore_sigint)
     return self._pool
 
   def _restart(self):

@@ -104,15 +104,13 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
                      "kinds: ['none', 'adult']")
   arena = terrain_lib.build(terrain)
   root = arena.model
-  option = root.option
-  option.timestep = sim.timestep
-  option.integrator = sim.integrator
-  option.cone = sim.cone
-  option.solver = sim.solver
-  option.iterations = sim.iterations
-  option.tolerance = sim.tolerance
-  option.noslip_iterations = sim.noslip_iterations
-  option.impratio = sim.impratio
+  for field in dataclasses.fields(SimOptions):  # each names an <option>
+    value = getattr(sim, field.name)
+    try:
+      setattr(root.option, field.name, value)
+    except ValueError as e:  # mjcf checks the type and keyword values
+      raise config_lib.ConfigError(
+          f'sim.{field.name}={config_lib.show(value)}: {e}') from e
 
   bike_model = bicycle.build(spec, decorate=decorate)
   bike_model.model = BIKE_PREFIX.rstrip('/')
