@@ -13,24 +13,23 @@ def test_bench_writes_table_idempotently(tmp_path):
   doc = tmp_path / 'performance.md'
   doc.write_text('# Performance\n\n<!-- other -->\nkeep me\n<!-- /other -->\n')
   for _ in range(2):
-    result = subprocess.run([BENCH, '--steps', '20', '--segment', '10',
-                             '--repeats', '1', '--rider-steps', '4',
-                             '--rider-segment', '2', '--rollout-steps', '0',
-                             '--out', str(doc)],
+    result = subprocess.run([BENCH, 'steps=20', 'segment=10', 'repeats=1',
+                             'rider_steps=4', 'rider_segment=2',
+                             'rollout_steps=0', f'out={doc}'],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
   text = doc.read_text()
   assert text.count('<!-- bench:bicycles -->') == 1
   assert text.count('<!-- /bench:bicycles -->') == 1
   assert 'keep me' in text
-  assert '| bike |' in text and 'bikestunts-bench --steps 20' in text
+  assert '| bike |' in text and 'bikestunts-bench steps=20' in text
   for name in bench.bike_configs():
     assert f'| {name} |' in text
   # Bicycle + rider section: one row per bike with pedals.
   assert text.count('<!-- bench:rider -->') == 1
   assert text.count('<!-- /bench:rider -->') == 1
   rider = text.split('<!-- bench:rider -->')[1].split('<!-- /bench:rider')[0]
-  assert '| IK (µs) |' in rider and '--rider-steps 4' in rider
+  assert '| IK (µs) |' in rider and 'rider_steps=4' in rider
   assert 'road' in bench.rider_bikes() and 'whipple' not in bench.rider_bikes()
   for name in bench.rider_bikes():
     row = [l for l in rider.splitlines() if l.startswith(f'| {name} |')]
@@ -42,11 +41,11 @@ def test_bench_rollout_section(tmp_path):
   """Framework vs bare loop and batch vs process pool, tiny step counts."""
   doc = tmp_path / 'performance.md'
   for _ in range(2):
-    result = subprocess.run([BENCH, '--steps', '10', '--segment', '10',
-                             '--repeats', '1', '--rider-steps', '0',
-                             '--rollout-steps', '20', '--rollout-seeds', '1',
-                             '--rollout-check', '20', '--batch-candidates',
-                             '2', '--batch-steps', '5', '--out', str(doc)],
+    result = subprocess.run([BENCH, 'steps=10', 'segment=10', 'repeats=1',
+                             'rider_steps=0', 'rollout_steps=20',
+                             'rollout_seeds=1', 'rollout_check=20',
+                             'batch_candidates=2', 'batch_steps=5',
+                             f'out={doc}'],
                             capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
   text = doc.read_text()
@@ -58,7 +57,7 @@ def test_bench_rollout_section(tmp_path):
   assert '| **framework / bare** |' in section
   assert 'mujoco.batch, 2 threads' in section
   assert 'ProcessEvaluator, 2 workers' in section
-  assert '--rollout-steps 20' in section
+  assert 'rollout_steps=20' in section
   # The two loops follow the same trajectory (to rounding).
   line = [l for l in section.splitlines() if 'differ by at most' in l][0]
   assert float(line.split('at most ')[1].split(' ')[0]) < 1e-9

@@ -60,7 +60,7 @@ def test_cli_writes_png(study, tmp_path):
   out = tmp_path / 'fig' / 'fig12.png'
   proc = subprocess.run(
       [os.path.join(BIN, 'bikestunts-plot'), f'root={study}', f'out={out}',
-       'spread=std', '--title', 'synthetic'],
+       'spread=std', 'title=synthetic'],
       capture_output=True, text=True, check=True)
   assert out.exists() and out.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
   assert 'cma' in proc.stdout and 'neat' in proc.stdout

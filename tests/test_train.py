@@ -2,6 +2,8 @@
 
 import json
 import os
+import pickle
+import shlex
 import signal
 import subprocess
 import sys
@@ -100,6 +102,43 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
   assert result['best_value'] == expected['best_value']
   assert result['generations'] == expected['generations']
   assert result['best_generation'] == expected['best_generation']
+
+
+def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
+    tmp_path):
+  straight = tmp_path / 'straight'
+  _train(straight, 'seed=3')
+  expected = _result(straight)
+
+  stopped = tmp_path / 'stopped'
+  cmd = [os.path.join(BIN, 'bikestunts-train'), *TINY,
+         f'hydra.run.dir={stopped}', 'seed=3']
+  # Its own process group, which gets the SIGINT, as Ctrl-C does.
+  proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True, start_new_session=True)
+  deadline = time.time() + 120
+  while time.time() < deadline:
+    line = proc.stdout.readline()
+    if line.startswith('gen   1') or not line:
+      break
+  time.sleep(0.2)  # into the third generation
+  os.killpg(proc.pid, signal.SIGINT)
+  _, err = proc.communicate(timeout=60)
+  assert proc.returncode == 130, err
+  assert 'Traceback' not in err
+  assert 'interrupted' in err and 'finished generation' in err
+  resume = shlex.split(err.strip().splitlines()[-1])
+  assert resume[0] == 'bikestunts-train' and resume[-1] == 'resume=true'
+  assert not (stopped / 'result.json').exists()
+  with open(stopped / 'checkpoint.pkl', 'rb') as f:
+    done = pickle.load(f)['search']['generation']
+  assert 2 <= done < 4
+  resumed = subprocess.run([os.path.join(BIN, resume[0]), *resume[1:]],
+                           capture_output=True, text=True, check=True)
+  assert f'resumed at generation {done}' in resumed.stdout
+  result = _result(stopped)
+  for key in ('best_value', 'generations', 'best_generation'):
+    assert result[key] == expected[key], key
 
 
 @pytest.mark.slow

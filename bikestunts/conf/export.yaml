@@ -6,15 +6,5 @@ defaults:
   - rider: none
   - sim: default
   - _self_
-  - override hydra/job_logging: disabled
-  - override hydra/hydra_logging: disabled
 
 out: ???            # output path; relative paths resolve against your cwd
-
-
-hydra:
-  run:
-    dir: .
-  output_subdir: null
-  job:
-    chdir: false

@@ -1,5 +1,7 @@
 # bikestunts-play controller=<name> bike=<name> [video=<file.mp4>] [still=<file.png>] ...
 # Rides one episode with a hand-written controller and prints a JSON summary.
+# With policy=<file> (a trained policy, not a key of this config) it rides
+# the policy's task instead; seed, video, still and video_* still apply.
 defaults:
   - bike: road
   - terrain: flat
@@ -7,10 +9,7 @@ defaults:
   - controller: balance_pd
   - sim: default
   - _self_
-  - override hydra/job_logging: disabled
-  - override hydra/hydra_logging: disabled
 
-policy_file: null     # a trained policy (policy=<file> on the command line)
 seed: 0               # initial state of a policy's episode
 duration: 30.0        # s of simulated time
 speed: 4.0           # initial (and balance_pd target) forward speed, m/s
@@ -22,11 +21,3 @@ still: null           # path of a PNG of the last frame (follow camera)
 video_fps: 30
 video_width: 640
 video_height: 480
-
-
-hydra:
-  run:
-    dir: .
-  output_subdir: null
-  job:
-    chdir: false

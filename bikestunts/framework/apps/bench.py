@@ -6,14 +6,14 @@ bare bicycles stepped with `mujoco.mj_step`; bicycle + rider control steps
 bare loop with the same policy, plus one generation under `mujoco.batch`
 against the process pool.
 
-Usage::
+Usage (options in conf/bench.yaml)::
 
-  bikestunts-bench --steps 20000 --rider-steps 2000 [--out docs/performance.md]
+  bikestunts-bench [steps=20000] [rider_steps=2000] [sections=[rider]] \
+      [repeats=3] [out=docs/performance.md]
 """
 
 from __future__ import annotations
 
-import argparse
 import os
 import platform
 import shlex
@@ -22,53 +22,54 @@ from typing import Optional, Sequence
 
 import mujoco
 
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.apps import cli
 from bikestunts.framework.bench import cycles
 from bikestunts.framework.bench import rollout as bench_rollout
 
-def main(argv: Optional[Sequence[str]] = None) -> None:
-  """Console entry point."""
-  parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-  parser.add_argument('--steps', type=int, default=20000,
-                      help='timed steps per bike')
-  parser.add_argument('--segment', type=int, default=1000,
-                      help='steps between resets to the rolling start')
-  parser.add_argument('--speed', type=float, default=4.0, help='m/s')
-  parser.add_argument('--repeats', type=int, default=3,
-                      help='timed runs per bike; the median is reported')
-  parser.add_argument('--bikes', nargs='*', default=None,
-                      help='bike config names (default: all in conf/bike)')
-  parser.add_argument('--rider-steps', type=int, default=2000,
-                      help='timed control steps per bike with a rider '
-                      '(0: skip the rider section)')
-  parser.add_argument('--rider-segment', type=int, default=100,
-                      help='control steps between resets to the rolling '
-                      'start')
-  parser.add_argument('--rollout-steps', type=int, default=1000,
-                      help='episode length for the framework vs bare loop '
-                      'section (0: skip it)')
-  parser.add_argument('--rollout-seeds', type=int, default=3,
-                      help='episodes (seeds 0..n-1) per repeat')
-  parser.add_argument('--rollout-check', type=int, default=300,
-                      help='control steps over which the two loops are '
-                      'checked to follow the same trajectory')
-  parser.add_argument('--batch-candidates', type=int, default=16,
-                      help='candidates of the mujoco.batch vs process pool '
-                      'generation (0: skip it)')
-  parser.add_argument('--batch-steps', type=int, default=300,
-                      help='control steps of each candidate episode')
-  parser.add_argument('--batch-workers', type=int, default=2,
-                      help='threads (batch) and processes (pool)')
-  parser.add_argument('--sections', nargs='*',
-                      default=['bicycles', 'rider', 'rollout'],
-                      choices=['bicycles', 'rider', 'rollout'],
-                      help='sections to run and rewrite (default: all)')
-  parser.add_argument('--out', default=cycles.REPO_DOCS,
-                      help='markdown file whose bench sections are rewritten')
-  args = parser.parse_args(argv)
-  names = args.bikes or cycles.bike_configs()
-  unknown = sorted(set(names) - set(cycles.bike_configs()))
+APP = 'bikestunts-bench'
+SECTIONS = ('bicycles', 'rider', 'rollout')
+
+
+def check(args) -> None:
+  """The options of conf/bench.yaml; raises ConfigError."""
+  for key in ('steps', 'segment', 'repeats', 'rider_segment', 'rollout_seeds',
+              'batch_steps', 'batch_workers'):
+    config_lib.check_int(key, args[key], 1)
+  for key in ('rider_steps', 'rollout_steps', 'rollout_check',
+              'batch_candidates'):
+    config_lib.check_int(key, args[key], 0)
+  config_lib.check_positive('speed', args.speed)
+  unknown = sorted(set(args.sections) - set(SECTIONS))
   if unknown:
-    parser.error(f'unknown bike(s) {unknown}; valid: {cycles.bike_configs()}')
+    raise config_lib.ConfigError(f'sections={list(args.sections)}: unknown '
+                                 f'{unknown}; valid: {list(SECTIONS)}')
+  if isinstance(args.bikes, str):
+    args.bikes = [args.bikes]
+  unknown = sorted(set(args.bikes or ()) - set(cycles.bike_configs()))
+  if unknown:
+    raise config_lib.ConfigError(f'bikes={list(args.bikes)}: unknown bike(s) '
+                                 f'{unknown}; valid: {cycles.bike_configs()}')
+  if args.out is not None and not isinstance(args.out, str):
+    raise config_lib.ConfigError(f'out={config_lib.show(args.out)}: must be '
+                                 'a markdown file path')
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+  """Console entry point."""
+  argv = sys.argv[1:] if argv is None else list(argv)
+  with cli.errors(APP):
+    args = cli.options('bench', cli.parse(
+        argv, help_text=cli.usage(__doc__, 'bench')))
+    check(args)
+    _run(args, argv)
+  return 0
+
+
+def _run(args, argv: Sequence[str]) -> None:
+  """Runs the asked sections and rewrites them in `args.out`."""
+  names = list(args.bikes or cycles.bike_configs())
+  out = args.out or cycles.REPO_DOCS
   results = []
   for name in names if 'bicycles' in args.sections else []:
     r = cycles.bench_bike(name, args.steps, args.speed, args.segment, args.repeats)
@@ -86,22 +87,20 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
             f"{r['rtf']:5.1f}  IK {r['ik_us']:5.0f} us  control "
             f"{r['control_us']:4.0f} us  physics {r['physics_us']:5.0f} us  "
             f"framework/bare {r['ratio']:.2f}")
-  argv_shown = list(sys.argv[1:] if argv is None else argv)
-  command = ' '.join(['bikestunts-bench']
-                     + [shlex.quote(a) for a in argv_shown])
+  command = ' '.join([APP] + [shlex.quote(a) for a in argv])
   if results:
-    cycles.update_doc(args.out, cycles.render_section(results, command, args.speed,
+    cycles.update_doc(out, cycles.render_section(results, command, args.speed,
                                         args.segment, args.repeats))
   if rider_results:
-    cycles.update_doc(args.out, cycles.render_rider_section(
+    cycles.update_doc(out, cycles.render_rider_section(
         rider_results, command, args.speed, args.rider_segment),
         cycles.RIDER_SECTION)
   if args.rollout_steps > 0 and 'rollout' in args.sections:
-    _rollout_section(args, command)
-  print(f'updated {os.path.abspath(args.out)}')
+    _rollout_section(args, command, out)
+  print(f'updated {os.path.abspath(out)}')
 
 
-def _rollout_section(args, command: str) -> None:
+def _rollout_section(args, command: str, out: str) -> None:
   """Runs and writes the framework vs bare loop (and batch) section."""
   cfg = bench_rollout.default_config()
   loops = bench_rollout.bench_loops(cfg, args.rollout_steps,
@@ -123,10 +122,10 @@ def _rollout_section(args, command: str) -> None:
           + ' candidate control steps/s')
   versions = (f'- Python {platform.python_version()}, '
               f'MuJoCo {mujoco.__version__}')
-  cycles.update_doc(args.out, bench_rollout.render_section(
+  cycles.update_doc(out, bench_rollout.render_section(
       loops, generation, command, cycles.machine_line(), versions),
              bench_rollout.SECTION)
 
 
 if __name__ == '__main__':
-  main()
+  sys.exit(main())

@@ -1,124 +1,150 @@
 """`bikestunts-eval`: score a saved policy on fresh initial states.
 
     bikestunts-eval policy=outputs/balance_steer/neat/seed_0/best.policy \\
-        episodes=100 seed=123
+        episodes=100 seed=123 [workers=N] [config=<run.yaml>] \\
+        [bike=bmx terrain=bumpy task.horizon=2000 ...]
 
 The task, cycle, terrain and rider come from the `run.yaml` that
-bikestunts-train wrote beside the policy (override any of them on the
-command line, e.g. `terrain=bumpy`). The last line printed is JSON with
-`success_rate`, `mean_return` and `mean_upright_s`.
+bikestunts-train wrote beside the policy (or `config=`). The app's own
+options are in conf/eval.yaml; every other argument changes that config
+(`terrain=bumpy` loads conf/terrain/bumpy.yaml, `task.horizon=2000` changes
+a value; see `runs`). The episodes run through an evaluator, as training's
+candidates do: `evaluator=process` (the default, all cores; `workers=N`
+processes, `workers=1` this process), `serial` or `ray`. The results are
+the same for any worker count, and an episode that raises is counted in
+`failures` (not a success, 0 s upright, the evaluator's failed_value as its
+return). The last line printed is JSON with `success_rate`, `mean_return`,
+`mean_upright_s`, `fell`, `diverged`, `failures` and `mean_abs_<state>`.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import json
-import os
 import sys
-from concurrent import futures
-import multiprocessing
 from typing import Any, Dict, Optional, Sequence
 
+import hydra
 import numpy as np
-import yaml
-from omegaconf import OmegaConf
 
-from bikestunts import policies
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.apps import cli
+from bikestunts.framework.apps import runs
+from bikestunts.framework.search import checks
 from bikestunts.framework.search import evaluators
 from bikestunts.tasks import rollout
+
+APP = 'bikestunts-eval'
+OPTIONS = ('policy', 'episodes', 'seed', 'workers', 'config')
 
 # Evaluation seeds live apart from training's generation seeds.
 EVAL_SALT = 0xE7A1
 
 
-def _episodes(cfg_json: str, policy_path: str, seeds: Sequence[int]):
-  cfg = json.loads(cfg_json)
-  task, physics = rollout.build(cfg)
-  policy = policies.load(policy_path)
-  out = []
-  for seed in seeds:
-    e = rollout.run_episode(task, physics, policy, seed)
-    out.append(dict(ret=e.ret, steps=e.steps, success=e.success,
-                    fallen=e.fallen, diverged=e.diverged,
-                    upright_s=e.upright_s,
-                    **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()}))
-  return out
+@functools.lru_cache(maxsize=4)
+def _built(cfg_json: str):
+  """(task, physics) for a config, built once per process."""
+  return rollout.build(json.loads(cfg_json))
 
 
-def evaluate(cfg: Dict[str, Any], policy_path: str, episodes: int, seed: int,
-             workers: Optional[int] = None) -> Dict[str, Any]:
-  """Runs `episodes` episodes from initial states drawn with `seed`."""
+@dataclasses.dataclass
+class EpisodeOutcome:
+  """One evaluation episode, as an evaluator's objective.
+
+  Its "candidates" are the episodes' seeds. Picklable: the config travels
+  as JSON and the scene is built once per worker.
+  """
+  cfg_json: str
+  policy: Any
+
+  def __call__(self, seed: int, generation_seed: int):
+    del generation_seed  # each episode has its own seed
+    task, physics = _built(self.cfg_json)
+    e = rollout.run_episode(task, physics, self.policy, seed)
+    return e.ret, dict(ret=e.ret, steps=e.steps, success=e.success,
+                       fallen=e.fallen, diverged=e.diverged,
+                       upright_s=e.upright_s,
+                       **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()})
+
+
+def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
+             evaluator: Optional[evaluators.Evaluator] = None
+             ) -> Dict[str, Any]:
+  """Runs `episodes` episodes from initial states drawn with `seed`.
+
+  Args:
+    cfg: The run's config (plain data).
+    policy: The policy.
+    episodes: Number of episodes.
+    seed: Draws the episodes' initial states (salted with EVAL_SALT).
+    evaluator: Runs the episodes (default: this process, serially).
+
+  Returns:
+    The summary; a failed episode (it raised) is not a success, was 0 s
+    upright and returns the evaluator's failed_value; `mean_abs_*` average
+    the episodes that ran.
+  """
+  evaluator = evaluator or evaluators.SerialEvaluator()
   seeds = rollout.episode_seeds(seed ^ EVAL_SALT, episodes)
-  workers = workers or evaluators.default_workers()
-  cfg_json = json.dumps(cfg, sort_keys=True)
-  chunks = evaluators.chunk(seeds, workers)
-  if workers == 1:
-    results = _episodes(cfg_json, policy_path, seeds)
-  else:
-    ctx = multiprocessing.get_context('spawn')
-    with futures.ProcessPoolExecutor(len(chunks), mp_context=ctx) as pool:
-      parts = pool.map(_episodes, [cfg_json] * len(chunks),
-                       [policy_path] * len(chunks), chunks)
-      results = [r for part in parts for r in part]
+  values = evaluator.map(EpisodeOutcome(json.dumps(cfg, sort_keys=True),
+                                        policy), seeds, seed ^ EVAL_SALT)
+  ran = [info for info in evaluator.last_infos if info is not None]
+  infos = [info or dict(success=False, upright_s=0.0, fallen=False,
+                        diverged=False) for info in evaluator.last_infos]
   summary = dict(
-      policy=os.path.abspath(policy_path), task=cfg['task']['name'],
-      bike=cfg['bike']['name'], terrain=cfg['terrain']['name'],
-      episodes=episodes, seed=seed,
-      success_rate=float(np.mean([r['success'] for r in results])),
-      mean_return=float(np.mean([r['ret'] for r in results])),
-      mean_upright_s=float(np.mean([r['upright_s'] for r in results])),
-      fell=int(sum(r['fallen'] for r in results)),
-      diverged=int(sum(r['diverged'] for r in results)))
-  for key in results[0]:
+      task=cfg['task']['name'], bike=cfg['bike']['name'],
+      terrain=cfg['terrain']['name'], episodes=episodes, seed=seed,
+      success_rate=float(np.mean([r['success'] for r in infos])),
+      mean_return=float(np.mean(values)),
+      mean_upright_s=float(np.mean([r['upright_s'] for r in infos])),
+      fell=int(sum(r['fallen'] for r in infos)),
+      diverged=int(sum(r['diverged'] for r in infos)),
+      failures=evaluator.last_failures)
+  for key in (ran[0] if ran else ()):
     if key.startswith('mean_abs_'):
-      summary[key] = float(np.mean([r[key] for r in results]))
+      summary[key] = float(np.mean([r[key] for r in ran]))
   return summary
 
 
-def _parse(argv: Sequence[str]):
-  args, overrides = {}, []
-  for item in argv:
-    key, _, value = item.partition('=')
-    if key in ('policy', 'episodes', 'seed', 'workers', 'config'):
-      args[key] = value
-    else:
-      overrides.append(item)
-  if 'policy' not in args:
-    raise SystemExit('bikestunts-eval: missing policy=<file>; usage: '
-                     'bikestunts-eval policy=<file> [episodes=100] [seed=0] '
-                     '[workers=N] [config=run.yaml] [key=value ...]')
-  return args, overrides
+def make_evaluator(node: Dict[str, Any], workers: Optional[int]
+                   ) -> evaluators.Evaluator:
+  """The evaluator of `node` (conf/evaluator/*), with `workers=` applied:
+  N processes of evaluator=process, 1 meaning this process."""
+  checks.check_evaluator(node)
+  process = node['_target_'].endswith('.ProcessEvaluator')
+  if workers is not None:
+    config_lib.check_int('workers', workers, 1)
+    if not process:
+      raise config_lib.ConfigError(
+          f'workers={workers}: sets the processes of evaluator=process, not '
+          f"of {node['_target_'].rsplit('.', 1)[-1]}")
+    node = dict(node, workers=workers)
+  if process and (node.get('workers') or evaluators.default_workers()) == 1:
+    return evaluators.SerialEvaluator(node.get('failed_value', 0.0))
+  return hydra.utils.instantiate(node)
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
   """CLI entry point."""
-  args, overrides = _parse(sys.argv[1:] if argv is None else argv)
-  policy_path = args['policy']
-  run_yaml = args.get('config') or os.path.join(
-      os.path.dirname(os.path.abspath(policy_path)), 'run.yaml')
-  if not os.path.exists(run_yaml):
-    raise SystemExit(f'bikestunts-eval: no {run_yaml} beside the policy; '
-                     'pass config=<run.yaml> written by bikestunts-train')
-  cfg = OmegaConf.load(run_yaml)
-  if overrides:
-    cfg = _with_group_overrides(cfg, overrides)
-  result = evaluate(OmegaConf.to_container(cfg, resolve=True), policy_path,
-                    int(args.get('episodes', 100)), int(args.get('seed', 0)),
-                    int(args['workers']) if 'workers' in args else None)
-  print(json.dumps(result))
+  argv = sys.argv[1:] if argv is None else list(argv)
+  with cli.errors(APP):
+    mine, overrides = cli.split(
+        cli.parse(argv, help_text=cli.usage(__doc__, 'eval')), OPTIONS)
+    opts = cli.options('eval', mine)
+    episodes = config_lib.check_int('episodes', opts.episodes, 1)
+    seed = config_lib.check_int('seed', opts.seed, 0)
+    path, policy = runs.load_policy(opts.policy)
+    cfg = runs.run_config(path, opts.config)
+    cfg.evaluator = config_lib.load_config('evaluator', 'process')
+    cfg = cli.plain(runs.apply(cfg, overrides, OPTIONS))
+    task, _ = cli.check(rollout.build, cfg)
+    runs.check_fits(policy, path, task)
+    evaluator = cli.check(make_evaluator, cfg['evaluator'], opts.workers)
+    with evaluator:
+      result = evaluate(cfg, policy, episodes, seed, evaluator)
+  print(json.dumps(dict(policy=path, **result)))
   return 0
-
-
-def _with_group_overrides(cfg, overrides):
-  """Applies `group=name` (a config of that group) or `a.b=value` overrides."""
-  from bikestunts.framework import config as config_lib  # pylint: disable=import-outside-toplevel
-  for item in overrides:
-    key, _, value = item.partition('=')
-    if '.' not in key and key in ('bike', 'terrain', 'rider'):
-      cfg[key] = config_lib.load_config(key, value)
-    else:
-      OmegaConf.update(cfg, key, yaml.safe_load(value) if value else None,
-                       merge=False)
-  return cfg
 
 
 if __name__ == '__main__':

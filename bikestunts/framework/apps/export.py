@@ -14,11 +14,15 @@ from __future__ import annotations
 
 import os
 import sys
+from typing import Optional, Sequence
 
-import hydra
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import OmegaConf
 
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.apps import cli
 from bikestunts.framework.sim import scene as scene_lib
+
+APP = 'bikestunts-export'
 
 
 def export(scene: scene_lib.Scene, path: str) -> str:
@@ -54,18 +58,20 @@ def export(scene: scene_lib.Scene, path: str) -> str:
   return path
 
 
-@hydra.main(version_base=None, config_path='pkg://bikestunts.conf', config_name='export')
-def main(cfg: DictConfig) -> None:
-  """Composes bike + terrain + rider from the config and writes `out`."""
-  if OmegaConf.is_missing(cfg, 'out'):
-    sys.exit('bikestunts-export: missing output path; pass out=<file.xml>')
-  try:
-    scene = scene_lib.build(cfg.bike, cfg.terrain, cfg.rider, cfg.sim)
-  except ValueError as e:
-    sys.exit(f'bikestunts-export: {e}')
-  path = export(scene, cfg.out)
+def main(argv: Optional[Sequence[str]] = None) -> int:
+  """Composes bike + terrain + rider (conf/export.yaml) and writes `out`."""
+  argv = sys.argv[1:] if argv is None else list(argv)
+  with cli.errors(APP):
+    cfg = cli.compose('export', cli.lines(
+        cli.parse(argv, help_text=cli.usage(__doc__))))
+    if OmegaConf.is_missing(cfg, 'out') or not isinstance(cfg.out, str):
+      raise config_lib.ConfigError('missing output path; pass out=<file.xml>')
+    scene = cli.check(scene_lib.build, cfg.bike, cfg.terrain, cfg.rider,
+                      cfg.sim)
+    path = export(scene, cfg.out)
   print(f'wrote {path}')
+  return 0
 
 
 if __name__ == '__main__':
-  main()
+  sys.exit(main())

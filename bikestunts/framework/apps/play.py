@@ -6,10 +6,13 @@
     bikestunts-play policy=outputs/balance_steer/neat/seed_0/best.policy \
         video=learned.mp4
 
-With a hand-written `controller` it rides from a rolling start; with a
-trained `policy` it runs one episode of the policy's task (from the run.yaml
-beside it) through the same loop the search used. The last line printed is
-a JSON summary with at least `upright_s`, `mean_speed` and
+With a hand-written `controller` it rides from a rolling start, composing
+conf/play.yaml with the arguments. With a trained `policy=<file>` it runs
+one episode of the policy's task (from the run.yaml beside it) through the
+same loop the search used: `seed`, `video`, `still` and `video_*` are the
+app's options, and every other argument changes the run's config as in
+bikestunts-eval (`terrain=bumpy`, `task.horizon=500`). The last line
+printed is a JSON summary with at least `upright_s`, `mean_speed` and
 `max_attach_err_m`.
 """
 
@@ -19,16 +22,28 @@ import dataclasses
 import json
 import os
 import sys
-from typing import Callable, Optional
+from typing import Callable, Optional, Sequence, Tuple
 
 import hydra
 import numpy as np
+from hydra.core.override_parser.types import Override
 from omegaconf import DictConfig
 
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.apps import cli
+from bikestunts.framework.apps import runs
 from bikestunts.framework.sim import physics as physics_lib
 from bikestunts.framework.sim import render
 from bikestunts.framework.rider import control as rider_control
 from bikestunts.framework.sim import scene as scene_lib
+from bikestunts.tasks import rollout
+
+APP = 'bikestunts-play'
+# With policy=<file>: the app's options; the rest changes the run's config.
+POLICY_OPTIONS = ('seed', 'video', 'still', 'video_fps', 'video_width',
+                  'video_height')
+CONTROLLER_OPTIONS = ('controller', 'duration', 'speed', 'kick_roll_rate',
+                      'control_dt', 'fall_roll')
 
 
 @dataclasses.dataclass
@@ -126,24 +141,11 @@ class _Recording:
     return self.policy.act(t, obs)
 
 
-def run_policy(cfg: DictConfig) -> RideResult:
-  """One episode of a trained policy on its task (run.yaml beside it)."""
-  from omegaconf import OmegaConf  # pylint: disable=import-outside-toplevel
-  from bikestunts import policies  # pylint: disable=import-outside-toplevel
-  from bikestunts.tasks import rollout  # pylint: disable=import-outside-toplevel
-  path = os.path.abspath(os.path.expanduser(cfg.policy_file))
-  run_yaml = os.path.join(os.path.dirname(path), 'run.yaml')
-  if not os.path.exists(run_yaml):
-    raise ValueError(f'no run.yaml beside {path}: play a policy written by '
-                     'bikestunts-train')
-  run_cfg = OmegaConf.to_container(OmegaConf.load(run_yaml), resolve=True)
-  task, physics = rollout.build(run_cfg, decorate=bool(cfg.video or cfg.still))
-  recorder = None
-  if cfg.video:
-    recorder = render.VideoRecorder(
-        os.path.abspath(os.path.expanduser(cfg.video)), fps=cfg.video_fps,
-        width=cfg.video_width, height=cfg.video_height)
-  player = _Recording(policies.load(path), task, physics, recorder)
+def run_policy(cfg: DictConfig, task, physics, policy) -> RideResult:
+  """One episode of a trained policy on its task (`runs`: the run.yaml
+  beside it); `cfg` (conf/play.yaml) gives the seed, video and still."""
+  recorder = _recorder(cfg)
+  player = _Recording(policy, task, physics, recorder)
   try:
     episode = rollout.run_episode(task, physics, player, int(cfg.seed))
   finally:
@@ -157,22 +159,51 @@ def run_policy(cfg: DictConfig) -> RideResult:
                   task.spec.control_dt, recorder)
 
 
-def run(cfg: DictConfig) -> RideResult:
-  """Builds the scene and controller from a composed config and rides."""
-  if cfg.policy_file:
-    return run_policy(cfg)
+def check_outputs(cfg: DictConfig) -> None:
+  """The video and still options; raises ConfigError."""
+  for key in ('video', 'still'):
+    if cfg[key] is not None and not isinstance(cfg[key], str):
+      raise config_lib.ConfigError(f'{key}={config_lib.show(cfg[key])}: must '
+                                   'be a file path')
+  for key in ('video_fps', 'video_width', 'video_height'):
+    config_lib.check_int(key, cfg[key], 1)
+  config_lib.check_int('seed', cfg.seed, 0)
+
+
+def prepare(cfg: DictConfig):
+  """(physics, controller) of a controller ride, after checking its config
+  (conf/play.yaml); raises ValueError naming what is wrong."""
+  check_outputs(cfg)
   if cfg.rider.kind == 'none':
-    raise ValueError('bikestunts-play needs a rider: use rider=adult')
+    raise config_lib.ConfigError('rider=none: bikestunts-play needs a rider: '
+                                 'use rider=adult')
+  for key in ('duration', 'control_dt', 'fall_roll'):
+    config_lib.check_positive(key, cfg[key])
+  for key in ('speed', 'kick_roll_rate'):
+    if isinstance(cfg[key], bool) or not isinstance(cfg[key], (int, float)):
+      raise config_lib.ConfigError(f'{key}={config_lib.show(cfg[key])}: must '
+                                   'be a number')
+  rollout.check_control_dt(cfg.control_dt, cfg.sim.timestep, 'control_dt')
   scene = scene_lib.build(cfg.bike, cfg.terrain, rider=cfg.rider, sim=cfg.sim,
                           decorate=bool(cfg.video or cfg.still))
   physics = physics_lib.BikePhysics.from_scene(scene)
-  controller = hydra.utils.instantiate(cfg.controller)
-  recorder = None
-  if cfg.video:
-    path = os.path.abspath(os.path.expanduser(cfg.video))
-    recorder = render.VideoRecorder(path, fps=cfg.video_fps,
-                                    width=cfg.video_width,
-                                    height=cfg.video_height)
+  try:
+    controller = hydra.utils.instantiate(cfg.controller)
+  except Exception as e:  # pylint: disable=broad-except
+    raise config_lib.ConfigError(
+        f'controller: cannot build it ({cli.one_line(e)})') from e
+  return physics, controller
+
+
+def run(cfg: DictConfig) -> RideResult:
+  """Rides with the controller of a composed conf/play.yaml."""
+  physics, controller = prepare(cfg)
+  return ride_prepared(cfg, physics, controller)
+
+
+def ride_prepared(cfg: DictConfig, physics, controller) -> RideResult:
+  """`ride` with the options of `cfg`, filming if asked."""
+  recorder = _recorder(cfg)
   try:
     result = ride(physics, controller, duration=cfg.duration,
                   speed=cfg.speed, kick_roll_rate=cfg.kick_roll_rate,
@@ -185,6 +216,14 @@ def run(cfg: DictConfig) -> RideResult:
   return result
 
 
+def _recorder(cfg: DictConfig) -> Optional[render.VideoRecorder]:
+  if not cfg.video:
+    return None
+  return render.VideoRecorder(os.path.abspath(os.path.expanduser(cfg.video)),
+                              fps=cfg.video_fps, width=cfg.video_width,
+                              height=cfg.video_height)
+
+
 def _write_still(cfg: DictConfig, physics: physics_lib.BikePhysics) -> None:
   """Writes the last frame to `cfg.still` (a PNG), if asked."""
   if cfg.still:
@@ -193,28 +232,52 @@ def _write_still(cfg: DictConfig, physics: physics_lib.BikePhysics) -> None:
                     render.frame(physics, cfg.video_width, cfg.video_height))
 
 
-@hydra.main(version_base=None, config_path='pkg://bikestunts.conf', config_name='play')
-def _main(cfg: DictConfig) -> None:
-  result = run(cfg)
-  driver = (dict(policy=os.path.abspath(os.path.expanduser(cfg.policy_file)))
-            if cfg.policy_file else
-            dict(bike=cfg.bike.name, terrain=cfg.terrain.name,
-                 controller=cfg.controller._target_.rsplit('.', 1)[-1],
-                 duration=cfg.duration))
-  summary = dict(**driver, **dataclasses.asdict(result))
+def _play_policy(policy: Override, overrides) -> Tuple[dict, DictConfig]:
+  """(summary, options) of a trained policy's episode."""
+  mine, run_overrides = cli.split(overrides, POLICY_OPTIONS)
+  for o in run_overrides:
+    if o.key_or_group in CONTROLLER_OPTIONS:
+      raise config_lib.ConfigError(
+          f'{o.input_line}: applies to controller rides; a policy rides its '
+          'task (change it with task.*, e.g. task.horizon=500)')
+  cfg = cli.compose('play', cli.lines(mine))
+  check_outputs(cfg)
+  path, loaded = runs.load_policy(policy.value())
+  run_cfg = cli.plain(runs.apply(runs.run_config(path), run_overrides,
+                                    ('policy', *POLICY_OPTIONS)))
+  task, physics = cli.check(rollout.build, run_cfg,
+                            decorate=bool(cfg.video or cfg.still))
+  runs.check_fits(loaded, path, task)
+  return dict(policy=path, **dataclasses.asdict(
+      run_policy(cfg, task, physics, loaded))), cfg
+
+
+def _play_controller(overrides) -> Tuple[dict, DictConfig]:
+  """(summary, config) of a ride with a hand-written controller."""
+  cfg = cli.compose('play', cli.lines(overrides))
+  physics, controller = cli.check(prepare, cfg)
+  result = ride_prepared(cfg, physics, controller)
+  return dict(bike=cfg.bike.name, terrain=cfg.terrain.name,
+              controller=cfg.controller._target_.rsplit('.', 1)[-1],
+              duration=cfg.duration, **dataclasses.asdict(result)), cfg
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+  """Console entry point. `policy=<file>` selects a trained policy (its
+  run.yaml gives the task; other arguments as in bikestunts-eval), else a
+  controller ride composes conf/play.yaml."""
+  argv = sys.argv[1:] if argv is None else list(argv)
+  with cli.errors(APP):
+    policy, overrides = cli.split(
+        cli.parse(argv, help_text=cli.usage(__doc__)), ('policy',))
+    summary, cfg = (_play_policy(policy[-1], overrides) if policy
+                    else _play_controller(overrides))
   for key in ('video', 'still'):
     if cfg[key]:
       summary[key] = os.path.abspath(os.path.expanduser(cfg[key]))
   print(json.dumps(summary))
-
-
-def main() -> None:
-  """Console entry point; `policy=<file>` (as in bikestunts-eval) is passed
-  on as `policy_file`, since `policy` is also a config group's name."""
-  sys.argv = [('policy_file=' + a[len('policy='):]) if a.startswith('policy=')
-              else a for a in sys.argv]
-  _main()  # pylint: disable=no-value-for-parameter
+  return 0
 
 
 if __name__ == '__main__':
-  main()
+  sys.exit(main())

@@ -2,7 +2,7 @@
 
     bikestunts-plot root=multirun/<date>/balance_steer out=fig12.png
     bikestunts-plot root=/tmp/study/balance_steer tag=value/best_ever \
-        spread=std out=study.png
+        spread=std out=study.png 'title="balance_steer, 3 seeds"'
 
 Reads the TensorBoard event files of every run under `root`, laid out as
 <root>/<algo>/seed_<n>/tb/ (what `bikestunts-train -m` writes; the `tb/`
@@ -14,7 +14,6 @@ thick line with the spread (min-max or +-std) shaded.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import os
 import re
@@ -23,6 +22,10 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.apps import cli
+
+APP = 'bikestunts-plot'
 SEED_DIR = re.compile(r'^seed_(\d+)$')
 
 # Panel titles as in the paper's Figure 12; unknown algos keep their name.
@@ -191,41 +194,31 @@ def plot_curves(curves: Dict[str, AlgoCurves], out: str,
   return out
 
 
-def _parse(argv: Sequence[str]) -> argparse.Namespace:
-  parser = argparse.ArgumentParser(
-      prog='bikestunts-plot',
-      formatter_class=argparse.RawDescriptionHelpFormatter,
-      description=__doc__,
-      epilog='Options may be given as key=value (root=DIR) or --key value.')
-  parser.add_argument('--root', required=True,
-                      help='study folder holding <algo>/seed_<n>/ runs')
-  parser.add_argument('--out', default='fig12.png', help='PNG to write')
-  parser.add_argument('--tag', default='value/best',
-                      help='scalar tag: value/best (default), '
-                      'value/validation (the same episodes every '
-                      'generation), value/best_ever, value/mean, ...')
-  parser.add_argument('--spread', default='minmax', choices=('minmax', 'std'),
-                      help='shaded band across seeds')
-  parser.add_argument('--title', default=None, help='figure title')
-  args = [f'--{a}' if '=' in a and not a.startswith('-') else a
-          for a in argv]
-  return parser.parse_args(args)
-
-
-def main(argv: Optional[Sequence[str]] = None) -> None:
+def main(argv: Optional[Sequence[str]] = None) -> int:
   """Console entry point; prints the final value per algo and seed."""
-  args = _parse(sys.argv[1:] if argv is None else argv)
-  curves = load_curves(args.root, args.tag)
-  if not curves:
-    raise SystemExit(f'no runs with tag {args.tag} under {args.root}')
-  plot_curves(curves, args.out, tag=args.tag, spread=args.spread,
-              title=args.title)
+  argv = sys.argv[1:] if argv is None else list(argv)
+  with cli.errors(APP):
+    args = cli.options('plot', cli.parse(
+        argv, help_text=cli.usage(__doc__, 'plot')))
+    if args.spread not in ('minmax', 'std'):
+      raise config_lib.ConfigError(f'spread={config_lib.show(args.spread)}: '
+                                   "must be 'minmax' or 'std'")
+    if not isinstance(args.root, str) or not os.path.isdir(args.root):
+      raise config_lib.ConfigError(f'root={args.root}: no such folder')
+    curves = load_curves(args.root, args.tag)
+    if not curves:
+      raise config_lib.ConfigError(f'no runs with tag {args.tag} under '
+                                   f'root={args.root}')
+    title = None if args.title is None else str(args.title)
+    plot_curves(curves, args.out, tag=args.tag, spread=args.spread,
+                title=title)
   for c in curves.values():
     finals = ', '.join(f'seed_{s}: {v:.1f}' for s, v in zip(c.seeds, c.final))
     print(f'{c.algo:12s} gen {int(c.generations[-1])}  mean {c.final.mean():.1f}'
           f'  ({finals})')
   print(f'wrote {args.out}')
+  return 0
 
 
 if __name__ == '__main__':
-  main()
+  sys.exit(main())

@@ -11,6 +11,12 @@ multirun/<date>/<task>/<algo>/seed_<n>/): `tb/` (TensorBoard), `best.policy`,
 Every generation its best candidates are also scored on the same validation
 episodes (`validation.*`); the best ever on those is `best.policy`, and
 patience counts generations without a better one.
+
+Before Hydra starts a run (every job of a multirun), the composed config is
+checked whole (`check`): bad input prints one line and exits 2, writing
+nothing. Ctrl-C stops a run, keeps the last generation's checkpoint, prints
+the command that resumes it (`resume=true`) and exits 130; a resumed run
+ends exactly as an uninterrupted one (docs/reliability.md).
 """
 
 from __future__ import annotations
@@ -18,18 +24,26 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import shlex
+import sys
 import time
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Optional, Sequence
 
 import hydra
 import numpy as np
 from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.apps import cli
 from bikestunts.framework.search import checkpoint
+from bikestunts.framework.search import checks
 from bikestunts.framework.search import objective as objective_lib
 from bikestunts.tasks import rollout
 from bikestunts.framework.search import tensorboard as tb_lib
+
+APP = 'bikestunts-train'
 
 # ---- the run -------------------------------------------------------------
 
@@ -44,19 +58,40 @@ def _progress(stats, rate, steps_rate, elapsed, generations_left, failures):
           f'failed {failures}  elapsed {elapsed:5.0f}s  left <= {eta:5.0f}s')
 
 
+def check(cfg: DictConfig, out_dir: Optional[str] = None):
+  """Checks a composed run before any simulation; returns its task.
+
+  Raises:
+    ConfigError: naming the bad key, its value and what is valid; also if
+      `out_dir` already holds a run and `resume` is off.
+  """
+  config_lib.check_int('seed', cfg.get('seed'), 0)
+  if not isinstance(cfg.get('resume'), bool):
+    raise config_lib.ConfigError(
+        f"resume={config_lib.show(cfg.get('resume'))}: must be true or false")
+  validation = cfg.get('validation') or {}
+  for key in ('candidates', 'episodes'):
+    config_lib.check_int(f'validation.{key}', validation.get(key, 0), 0)
+  plain = cli.plain(cfg)
+  task, _ = cli.check(rollout.build, plain)
+  cli.check(checks.check_search, plain)
+  if (out_dir and not cfg.resume
+      and os.path.exists(os.path.join(out_dir, 'checkpoint.pkl'))):
+    raise config_lib.ConfigError(
+        f'{out_dir} already holds a run; pass resume=true to continue it, or '
+        'choose another seed/output folder')
+  return task
+
+
 def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   """Runs (or resumes) a search; returns the result summary."""
   os.makedirs(out_dir, exist_ok=True)
-  plain = OmegaConf.to_container(cfg, resolve=True)
-  task, _ = rollout.build(plain)  # checks the whole combination first
+  task = check(cfg, out_dir)  # the whole combination, first
   num_obs, num_actions = len(task.spec.states), len(task.spec.actions)
   search, objective = objective_lib.make_search(cfg, num_obs, num_actions)
   ckpt_path = os.path.join(out_dir, 'checkpoint.pkl')
   extra = {'wall_time': 0.0}
   if os.path.exists(ckpt_path):
-    if not cfg.resume:
-      raise ValueError(f'{out_dir} already holds a run; pass resume=true to '
-                       'continue it, or choose another seed/output folder')
     state = checkpoint.load(ckpt_path)
     search.load_state_dict(state['search'])
     extra = state['extra']
@@ -84,7 +119,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       stats = search.tell(values, validate(cfg, search, objective, evaluator,
                                            candidates, values))
       best_policy = objective.policy(search.best[0])
-      best_policy.save(os.path.join(out_dir, 'best.policy'))
+      _save_policy(best_policy, os.path.join(out_dir, 'best.policy'))
       writer.generation(stats, values, eval_time=eval_time, steps=steps,
                         diverged=diverged, failures=failures,
                         policy=best_policy,
@@ -111,6 +146,12 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
     json.dump(result, f, indent=1)
   writer.final(result)
   return result
+
+
+def _save_policy(policy, path: str) -> None:
+  """Writes `path` whole or not at all (an interrupt never halves it)."""
+  policy.save(path + '.tmp')
+  os.replace(path + '.tmp', path)
 
 
 def validate(cfg, search, objective, evaluator, candidates, values):
@@ -147,15 +188,57 @@ def _best_generation(search) -> Optional[int]:
 VALIDATION_SALT = 0x5E1EC7
 
 
+# ---- the command line -----------------------------------------------------
+
+
+def resume_command(out_dir: str) -> str:
+  """The command that continues the run in `out_dir` (inside a job)."""
+  hydra_cfg = HydraConfig.get()
+  if hydra_cfg.mode == RunMode.MULTIRUN:  # this job alone, in its folder
+    args = [*hydra_cfg.overrides.task, f'hydra.run.dir={out_dir}']
+  else:
+    args = sys.argv[1:]
+  args = [a for a in args if a.lstrip('+').partition('=')[0] != 'resume']
+  return shlex.join([APP, *args, 'resume=true'])
+
+
+def interrupted(out_dir: str) -> str:
+  """What to tell after Ctrl-C: what is saved and how to resume."""
+  path = os.path.join(out_dir, 'checkpoint.pkl')
+  if not os.path.exists(path):
+    return (f'{APP}: interrupted before the first generation finished; '
+            'nothing to resume: run the same command again')
+  done = checkpoint.load(path)['search']['generation']
+  return (f'{APP}: interrupted; {path} holds the {done} finished '
+          f'generation(s). Resume with the same command and resume=true:\n'
+          f'  {resume_command(out_dir)}')
+
+
 @hydra.main(version_base=None, config_path='pkg://bikestunts.conf', config_name='train')
 def _main(cfg: DictConfig) -> float:
-  result = train(cfg, HydraConfig.get().runtime.output_dir)
+  out_dir = HydraConfig.get().runtime.output_dir
+  with cli.errors(APP):
+    try:
+      result = train(cfg, out_dir)
+    except KeyboardInterrupt:
+      if cli.full_error():
+        raise
+      print(interrupted(out_dir), file=sys.stderr, flush=True)
+      sys.exit(cli.INTERRUPTED)
   print(json.dumps(result))
   return result['best_value']  # the optimized metric, for sweepers
 
 
+def check_args(argv: Sequence[str]) -> None:
+  """Composes and checks the run(s) of a command line before Hydra starts
+  any: bad input exits 2 with one line, and no folder is written."""
+  with cli.errors(APP):
+    cli.check_hydra_run('train', argv, check)
+
+
 def main() -> None:
   """Console entry point."""
+  check_args(sys.argv[1:])
   _main()  # pylint: disable=no-value-for-parameter
 
 
