@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import math
 from typing import Any, Dict, Mapping, Optional, Sequence
 
 import mujoco
@@ -96,9 +97,14 @@ class Success:
   Attributes:
     upright_steps: Control steps the cycle must stay up (None: the horizon).
     max_mean_abs: State name -> bound on the episode mean of |state|.
+    tracking: Command name -> bound on the ratio of the episode means of
+      |command error| and |command| (the error state is
+      '<command>_error'). A rider that ignores the command has a ratio of
+      about 1, whatever the schedule drew; 0 is perfect tracking.
   """
   upright_steps: Optional[int] = None
   max_mean_abs: Mapping[str, float] = dataclasses.field(default_factory=dict)
+  tracking: Mapping[str, float] = dataclasses.field(default_factory=dict)
 
 
 @dataclasses.dataclass
@@ -178,6 +184,11 @@ class TaskSpec:
     actions_lib.lookup(spec.actions, f'{context}.actions')
     rewards_lib.parse(spec.reward, spec.name)
     states_lib.lookup(spec.success.max_mean_abs, f'{context}.success')
+    unknown = sorted(set(spec.success.tracking) - set(valid))
+    if unknown:
+      raise config_lib.ConfigError(
+          f'{context}.success.tracking: unknown command(s) {unknown}; valid: '
+          f'{list(valid)}')
     return spec
 
 
@@ -192,6 +203,7 @@ class BikeTask(base.Task):
     self._terms = rewards_lib.parse(spec.reward, spec.name)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += list(spec.success.max_mean_abs)
+    tracked += [f'{c}_error' for c in spec.success.tracking]
     self._needed = states_lib.lookup(list(dict.fromkeys(tracked)))
     self.control: Optional[rider_control.RiderControl] = None
 
@@ -242,6 +254,8 @@ class BikeTask(base.Task):
     self.fallen = False
     self.diverged = False
     self._abs_sums = collections.defaultdict(float)
+    self._abs_errors = collections.defaultdict(float)  # by command
+    self._abs_commands = collections.defaultdict(float)
     self._reward, self._scored_step = 0.0, -1
     self._term_sums = [0.0] * len(self._terms)
     self._values = self._measure(physics)
@@ -297,6 +311,9 @@ class BikeTask(base.Task):
     self._values = self._measure(physics)
     for name in self.spec.success.max_mean_abs:
       self._abs_sums[name] += abs(self._values[name])
+    for name in self.spec.success.tracking:
+      self._abs_errors[name] += abs(self._values[name + '_error'])
+      self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
     self.fallen = self._has_fallen(physics)
 
   def _has_fallen(self, physics) -> bool:
@@ -362,11 +379,23 @@ class BikeTask(base.Task):
     """Episode mean of |state| for the success criteria' states."""
     return {k: v / max(self.steps, 1) for k, v in self._abs_sums.items()}
 
+  def tracking_ratios(self) -> Dict[str, float]:
+    """Per tracked command: mean |error| / mean |command| (inf if the
+    command stayed 0 while the error did not)."""
+    out = {}
+    for name in self.spec.success.tracking:
+      error, command = self._abs_errors[name], self._abs_commands[name]
+      out[name] = error / command if command > 0 else (
+          0.0 if error == 0 else math.inf)
+    return out
+
   def succeeded(self) -> bool:
     """Whether the finished episode meets the task's success criteria."""
     needed = self.spec.success.upright_steps or self.spec.horizon
     if self.diverged or self.fallen or self.steps < needed:
       return False
-    means = self.mean_abs()
-    return all(means[k] <= v for k, v in
-               self.spec.success.max_mean_abs.items())
+    means, ratios = self.mean_abs(), self.tracking_ratios()
+    return (all(means[k] <= v for k, v in
+                self.spec.success.max_mean_abs.items())
+            and all(ratios[k] <= v for k, v in
+                    self.spec.success.tracking.items()))
