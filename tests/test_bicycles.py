@@ -87,7 +87,7 @@ def test_rest_contacts_and_mass(name):
         normal += force[0]
   assert touching == set(tires.values())
   weight = mass * -physics.model.opt.gravity[2]
-  assert normal == pytest.approx(weight, rel=0.02)
+  assert normal == pytest.approx(weight, rel=1e-5)  # at rest: 1e-7 measured
   assert abs(physics.roll() - 0.05) < 0.01
   assert abs(physics.pitch()) < 0.02
 

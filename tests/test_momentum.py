@@ -12,7 +12,7 @@ def bmx():
 
 def test_throwing_the_torso_back_lifts_the_bmx_front_wheel(bmx):
   lift = scripted.front_wheel_lift(bmx)
-  assert lift.max_lift >= 0.05
+  assert lift.max_lift == pytest.approx(0.19, abs=0.03)  # docs/rider.md
   assert lift.max_abs_roll < 0.5
   assert lift.max_attachment_error < 0.02  # hands and feet stayed on
   # Control: no lean and no pedalling burst, balance controller only.

@@ -33,7 +33,11 @@ def _check(sweep_dir, algos):
   for algo in algos:
     result, cfg = _run(sweep_dir, algo)
     assert result['algo'] == algo and result['seed'] == 0
-    assert result['generations'] == 4 and result['best_value'] > 0
+    assert result['generations'] == 4
+    # At most 200 steps x (1 upright + 0.2 / 0.05 inverse) = 1000. Seed 0
+    # scores 714-776 (all three algos); steering straight scores 620-960 an
+    # episode, a constant steer into a fall 70-130.
+    assert 400 < result['best_value'] <= 1000
     # algo=cma picks the fixed-size linear policy by itself (conf/algo/cma)
     assert cfg['policy']['family'] == ('linear' if algo == 'cma' else 'neat')
   assert sorted(os.listdir(sweep_dir / 'balance_steer')) == sorted(algos)

@@ -190,9 +190,14 @@ def test_neat_evolves_one_generation():
       g.fitness = float(P.NeatPolicy(g, cfg).act(0.0, np.ones(2))[0])
   best = pop.run(evaluate, 2)
   policy = P.NeatPolicy(best, config)
-  summary = policy.network_summary()
-  assert summary['enabled_connections'] >= 1
-  assert summary['hidden_nodes'] >= 0
+  # The stored fitness is what the policy computes; the summary counts the
+  # genome's non-output nodes and enabled connections.
+  assert best.fitness == policy.act(0.0, np.ones(2))[0]
+  assert policy.network_summary() == {
+      'hidden_nodes': len(best.nodes) - 1,
+      'enabled_connections': sum(c.enabled
+                                 for c in best.connections.values())}
+  assert policy.network_summary()['enabled_connections'] >= 1
 
 
 def test_neat_draw_writes_png(tmp_path):

@@ -93,7 +93,7 @@ def test_mass_and_height(height, mass):
   spec = rider_lib.RiderSpec(height=height, mass=mass)
   physics = _standalone(spec)
   body_mass = physics.model.body_mass
-  assert body_mass.sum() == pytest.approx(mass, rel=0.02)
+  assert body_mass.sum() == pytest.approx(mass, rel=1e-12)  # exact fractions
   physics.forward()
   m, d = physics.model, physics.data
   top, bottom = -np.inf, np.inf

@@ -121,7 +121,7 @@ def test_neat_learns_and():
   # best is a snapshot: re-evaluating the stored genome gives its value.
   assert and_fitness(genome, 0) == pytest.approx(value)
   assert all(st.species >= 1 for st in stats)
-  assert stats[-1].best_enabled_connections >= 1
+  assert stats[-1].best_enabled_connections >= 2  # AND needs both inputs
 
 
 def test_neat_bias_off_by_default_stays_zero():
