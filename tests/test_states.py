@@ -309,12 +309,6 @@ def test_pitching_about_the_rear_hub_lifts_only_the_front_tire(road, pitch):
   assert values['pitch'] == pytest.approx(pitch, abs=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    'real bug: tire_height is hub height minus the radius along a vertical '
-    'ray, so a leaning tire that touches the ground reads about r(cos α - 1) '
-    '(-13 mm at 0.3 rad on the road bike, -9 cm near the 0.8 rad fall '
-    'limit) instead of 0; h_f h_r (bunny hop) is then > 0 with both tires '
-    'on the ground. scripted.wheel_height has the right formula.'))
 @pytest.mark.parametrize('roll', [0.3, -0.3])
 def test_leaning_tire_on_the_ground_reads_zero(road, roll):
   task, physics = road
@@ -330,8 +324,29 @@ def test_leaning_tire_on_the_ground_reads_zero(road, roll):
                   - half_width * abs(axle_z))
   _pose(physics, roll=roll, pos=(0.0, 0.0, -min(lowest)))
   values = _read(task, physics)
-  assert values['rear_tire_height'] == pytest.approx(0.0, abs=1e-3)
-  assert values['front_tire_height'] == pytest.approx(0.0, abs=1e-3)
+  assert values['rear_tire_height'] == pytest.approx(0.0, abs=1e-9)
+  assert values['front_tire_height'] == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize('roll', [0.0, 0.3, -0.5])
+def test_round_tread_on_the_ground_reads_zero(roll):
+  """The whipple bike's ellipsoid tires: the lowest point of the ellipsoid
+  (r in the wheel plane, w along the axle) rests on the ground at 0."""
+  from bikestunts.framework import config as config_lib  # pylint: disable=import-outside-toplevel
+  from bikestunts.framework.sim import physics as physics_lib  # pylint: disable=import-outside-toplevel
+  from bikestunts.framework.sim import scene as scene_lib  # pylint: disable=import-outside-toplevel
+  physics = physics_lib.BikePhysics.from_scene(scene_lib.build(
+      config_lib.load_config('bike', 'whipple'),
+      config_lib.load_config('terrain', 'flat'), decorate=False))
+  physics.set_rolling(0.0, roll=roll)
+  m, d = physics.model, physics.data
+  for wheel in ('rear_wheel', 'front_wheel'):
+    g = m.name2id(f'bike/{wheel}_tire', 'geom')
+    a_z = d.geom_xmat[g].reshape(3, 3)[2, 2]
+    r, w = m.geom_size[g][0], m.geom_size[g][2]
+    lowest = d.geom_xpos[g][2] - math.sqrt(r * r * (1 - a_z**2)
+                                           + w * w * a_z**2)
+    assert physics.tire_height(wheel) == pytest.approx(lowest, abs=1e-9)
 
 
 @pytest.fixture(scope='module')

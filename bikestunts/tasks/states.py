@@ -12,7 +12,6 @@ from __future__ import annotations
 import dataclasses
 from typing import Callable, Dict, Optional
 
-import mujoco
 import numpy as np
 
 from bikestunts.framework.sim import physics as physics_lib
@@ -92,15 +91,8 @@ def _torso_rates(physics) -> np.ndarray:
 
 
 def tire_height(physics, wheel: str) -> float:
-  """Height of a tire above the ground (ray straight down from the hub), m."""
-  hub = physics.named.data.xpos[P + wheel]
-  geomid = np.zeros(1, np.int32)
-  group = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # terrain is geom group 0
-  dist = mujoco.mj_ray(physics.model.ptr, physics.data.ptr, hub,
-                       np.array([0.0, 0.0, -1.0]), group, 1, -1, geomid)
-  if dist < 0:
-    return 10.0  # nothing below: far above the ground
-  return float(dist - physics.wheel_radius(wheel))
+  """Height of a tire's lowest point above the terrain below it, m."""
+  return physics.tire_height(wheel)
 
 
 def _desired(ctx: Context, name: str) -> float:

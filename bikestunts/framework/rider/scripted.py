@@ -63,19 +63,8 @@ def balance_handlebar(physics: physics_lib.BikePhysics) -> float:
 
 def wheel_height(physics: physics_lib.BikePhysics,
                  wheel: str = 'front_wheel') -> float:
-  """Height of the tire's lowest point above flat ground at z = 0, m.
-
-  The tire is a cylinder (radius r, half-width w) about the hub's local y
-  axis; with a_z the vertical component of that axis, its lowest point is
-  r sqrt(1 - a_z²) + w |a_z| below the hub. Slightly negative while the
-  tire is pressed into the (soft) contact.
-  """
-  named = physics.named
-  r, w = named.model.geom_size[P + f'{wheel}_tire'][:2]
-  hub = named.data.xpos[P + wheel]
-  a_z = float(named.data.xmat[P + wheel].reshape(3, 3)[2, 1])
-  return float(hub[2] - r * math.sqrt(max(0.0, 1.0 - a_z * a_z))
-               - w * abs(a_z))
+  """Height of the tire's lowest point above the ground (`tire_height`), m."""
+  return physics.tire_height(wheel)
 
 
 @dataclasses.dataclass

@@ -22,6 +22,7 @@ from bikestunts.framework.sim import names
 from bikestunts.framework.sim import scene as scene_lib
 
 P = names.BIKE_PREFIX
+_TERRAIN_GROUP = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # terrain: geom group 0
 free_joint_id = names.free_joint_id
 
 
@@ -51,9 +52,16 @@ class BikePhysics(mjcf.Physics):
         ix['qpos'][joint] = int(m.jnt_qposadr[j])
         ix['dof'][joint] = int(m.jnt_dofadr[j])
     ix['chain'] = self._try_id(P + 'chain', 'equality')
-    ix['radius'] = {w: float(m.geom_size[m.name2id(P + f'{w}_tire', 'geom'),
-                                         0])
-                    for w in ('rear_wheel', 'front_wheel') if w in ix['dof']}
+    ix['tire'] = {w: m.name2id(P + f'{w}_tire', 'geom')
+                  for w in ('rear_wheel', 'front_wheel') if w in ix['dof']}
+    ix['radius'] = {w: float(m.geom_size[g, 0]) for w, g in ix['tire'].items()}
+    # Half-width of the tread along the axle (cylinder: size[1]; ellipsoid:
+    # size[2]), and whether the tread is flat (cylinder) or round.
+    ix['tread'] = {w: (float(m.geom_size[g, 1 if m.geom_type[g]
+                                           == mujoco.mjtGeom.mjGEOM_CYLINDER
+                                           else 2]),
+                       m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CYLINDER)
+                   for w, g in ix['tire'].items()}
     return ix
 
   def has_joint(self, name: str) -> bool:
@@ -69,6 +77,52 @@ class BikePhysics(mjcf.Physics):
   def wheel_radius(self, wheel: str) -> float:
     """Rolling radius of 'rear_wheel' or 'front_wheel' in m."""
     return self._ix['radius'][wheel]
+
+  def tire_bottom(self, wheel: str) -> np.ndarray:
+    """World position of the lowest point of a tire, m.
+
+    The tire is a cylinder (flat tread of half-width w) or an ellipsoid
+    (round tread) of radius r about its axle a (the geom's z axis). The
+    lowest point lies r·sqrt(1 - a_z²) below the hub in the wheel plane,
+    plus w·|a_z| (flat) along the axle, or sqrt(r²(1 - a_z²) + w² a_z²)
+    below the hub (round), so that a leaning tire on the ground reads 0.
+    """
+    g = self._ix['tire'][wheel]
+    d = self.data.ptr
+    hub = d.geom_xpos[g]
+    axle = d.geom_xmat[g].reshape(3, 3)[:, 2]
+    r, (w, flat) = self._ix['radius'][wheel], self._ix['tread'][wheel]
+    a_z = float(axle[2])
+    across = math.sqrt(max(0.0, 1.0 - a_z * a_z))
+    if across < 1e-9:  # axle vertical (a tire lying flat): its rim, anywhere
+      return hub - np.array([0.0, 0.0, w])
+    # Down in the wheel plane: -(e_z - a_z a) / |...|.
+    down = -(np.array([0.0, 0.0, 1.0]) - a_z * axle) / across
+    if flat:
+      return hub + r * down - w * math.copysign(1.0, a_z) * axle
+    # Round tread: the ellipsoid's lowest point, from its support function.
+    depth = math.sqrt(r * r * across * across + w * w * a_z * a_z)
+    point = hub + (r * r * across * down - w * w * a_z * axle) / depth
+    return point
+
+  def tire_height(self, wheel: str) -> float:
+    """Height of a tire's lowest point above the terrain below it, m.
+
+    A ray from the hub's height straight down at the lowest point finds the
+    terrain (geom group 0: height fields, slopes and steps included); 10 m
+    if there is none. Slightly negative while the soft contact presses the
+    tire into the ground.
+    """
+    bottom = self.tire_bottom(wheel)
+    start = np.array([bottom[0], bottom[1],
+                      self.data.ptr.geom_xpos[self._ix['tire'][wheel]][2]])
+    geomid = np.zeros(1, np.int32)
+    dist = mujoco.mj_ray(self.model.ptr, self.data.ptr, start,
+                         np.array([0.0, 0.0, -1.0]), _TERRAIN_GROUP, 1, -1,
+                         geomid)
+    if dist < 0:
+      return 10.0  # nothing below: far above the ground
+    return float(bottom[2] - (start[2] - dist))
 
   # ---- frame orientation -----------------------------------------------------
   def frame_xmat(self) -> np.ndarray:
