@@ -13,7 +13,6 @@ import math
 import mujoco
 import numpy as np
 import pytest
-from dm_control.rl import control
 from hydra import compose, initialize_config_module
 
 from bikestunts.framework import config as config_lib
@@ -249,19 +248,18 @@ def test_diverged_episode_returns_failed_return(balance, corrupt):
   assert sum(episode.reward_terms.values()) > 7  # what it would have had
 
 
-@pytest.mark.xfail(strict=True, raises=control.PhysicsError, reason=(
-    'real bug: RiderControl.advance steps inside physics.check_invalid_state,'
-    ' so a diverged simulation raises PhysicsError out of run_episode before '
-    'after_step can mark it diverged: failed_return and Episode.diverged are '
-    'never used; the evaluator scores the whole candidate (all K episodes) '
-    'with its failed_value instead (docs/mdp.md: failed_return)'))
 @pytest.mark.parametrize('corrupt', CORRUPT)
 def test_diverged_episode_returns_failed_return_as_the_search_runs_it(
     balance, corrupt):
+  """Without suppression, dm_control raises PhysicsError inside the
+  control step; run_episode ends the episode there as diverged, with the
+  task's failed_return, the same as the suppressed path above."""
   task, physics = _task(balance, horizon=50, failed_return=-5.0)
   episode = rollout.run_episode(task, physics, _Scripted(physics, 7, corrupt),
                                 seed=0)
-  assert episode.diverged and episode.ret == -5.0
+  assert episode.diverged and not episode.fallen and not episode.success
+  assert episode.ret == -5.0
+  assert episode.steps == 8 and episode.upright_s == pytest.approx(7 * DT)
 
 
 def _knock_over(physics):

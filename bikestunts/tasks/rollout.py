@@ -74,7 +74,14 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
   for _ in range(task.spec.horizon):
     action = policy.act(task.context.time, task.observation_vector())
     task.before_step(action, physics)
-    advance()
+    try:
+      advance()
+    except control.PhysicsError:
+      # dm_control raises on MuJoCo's bad-state warnings; after_step sees
+      # the warning (or the NaN) and ends the episode as diverged.
+      task.after_step(physics)
+      task.diverged = True
+      break
     task.after_step(physics)
     total += task.get_reward(physics)
     if task.get_termination(physics) is not None:
