@@ -4,6 +4,9 @@ import logging
 import math
 import os
 import random
+import select
+import signal
+import subprocess
 import sys
 
 import hydra
@@ -448,3 +451,20 @@ def test_objective_may_return_info(backend):
     assert evaluator.last_failures == 1
     evaluator.map(flaky, [1, 2], 0)
     assert evaluator.last_infos == [None, None]
+
+
+def test_workers_leave_with_their_killed_parent():
+  """kill -9 of the main process: its pool workers exit, rather than wait
+  for work forever (they hold the parent's stdout, hence the EOF)."""
+  script = ('import time\n'
+            'from bikestunts.framework.search import evaluators\n'
+            'e = evaluators.ProcessEvaluator(workers=2)\n'
+            'print(e.map(max, [-1, 1], 0), flush=True)\n'
+            'time.sleep(120)\n')
+  proc = subprocess.Popen([sys.executable, '-c', script],
+                          stdout=subprocess.PIPE, text=True)
+  assert proc.stdout.readline().strip() == '[0.0, 1.0]'
+  proc.send_signal(signal.SIGKILL)
+  proc.wait()
+  readable, _, _ = select.select([proc.stdout], [], [], 10)
+  assert readable and proc.stdout.read() == ''  # EOF: no worker holds it

@@ -20,6 +20,8 @@ import math
 import multiprocessing
 import os
 import signal
+import threading
+import time
 import traceback
 
 logger = logging.getLogger(__name__)
@@ -46,10 +48,19 @@ def _evaluate_chunk(objective, candidates, generation_seed):
   return results
 
 
-def _ignore_sigint():
-  """Pool worker initializer: Ctrl-C reaches the whole process group, and
-  only the main process handles it (it closes the pool)."""
+def _worker_init():
+  """Pool worker initializer. Ctrl-C reaches the whole process group, and
+  only the main process handles it (it closes the pool); a worker whose
+  parent died (kill -9) exits instead of waiting for work forever."""
   signal.signal(signal.SIGINT, signal.SIG_IGN)
+  parent = os.getppid()
+
+  def watch():
+    while os.getppid() == parent:
+      time.sleep(1.0)
+    os._exit(1)  # pylint: disable=protected-access
+
+  threading.Thread(target=watch, daemon=True).start()
 
 
 def chunk(items, num_chunks):
@@ -199,7 +210,7 @@ class ProcessEvaluator(Evaluator):
     if self._pool is None:
       self._pool = futures.ProcessPoolExecutor(
           self.workers, mp_context=multiprocessing.get_context(
-              self.start_method), initializer=_ignore_sigint)
+              self.start_method), initializer=_worker_init)
     return self._pool
 
   def _restart(self):
