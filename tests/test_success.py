@@ -1,6 +1,5 @@
 """Success rules: a rider that does not do the task must fail them."""
 
-import numpy as np
 import pytest
 from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
@@ -62,5 +61,10 @@ def test_tracking_ratio_by_hand(balance_steer):
   assert not task.succeeded()
   task._abs_commands['handlebar'] = 0.05 / 0.74 * task.steps
   assert task.succeeded()
-  task._abs_commands['handlebar'] = 0.0  # no command, some error
-  assert task.tracking_ratios()['handlebar'] == np.inf
+  # A command that stayed at 0 leaves nothing to track: the mean error
+  # bound decides.
+  task._abs_commands['handlebar'] = 0.0
+  assert task.tracking_ratios()['handlebar'] == 0.0
+  assert task.succeeded()
+  task._abs_sums['handlebar_error'] = 0.07 * task.steps
+  assert not task.succeeded()

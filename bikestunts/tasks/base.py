@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import collections
 import dataclasses
-import math
 from typing import Any, Dict, Mapping, Optional, Sequence
 
 import mujoco
@@ -380,13 +379,13 @@ class BikeTask(base.Task):
     return {k: v / max(self.steps, 1) for k, v in self._abs_sums.items()}
 
   def tracking_ratios(self) -> Dict[str, float]:
-    """Per tracked command: mean |error| / mean |command| (inf if the
-    command stayed 0 while the error did not)."""
+    """Per tracked command: mean |error| / mean |command| (0 if the command
+    stayed at 0: there was nothing to track, and `max_mean_abs` bounds the
+    error)."""
     out = {}
     for name in self.spec.success.tracking:
       error, command = self._abs_errors[name], self._abs_commands[name]
-      out[name] = error / command if command > 0 else (
-          0.0 if error == 0 else math.inf)
+      out[name] = error / command if command > 0 else 0.0
     return out
 
   def succeeded(self) -> bool:
