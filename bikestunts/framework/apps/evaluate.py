@@ -8,7 +8,7 @@ The task, cycle, terrain and rider come from the `run.yaml` that
 bikestunts-train wrote beside the policy (or `config=`). The app's own
 options are in conf/eval.yaml; every other argument changes that config
 (`terrain=bumpy` loads conf/terrain/bumpy.yaml, `task.horizon=2000` changes
-a value; see `runs`). The episodes run through an evaluator, as training's
+a value; apps/runs.py). The episodes run through an evaluator, as training's
 candidates do: `evaluator=process` (the default, all cores; `workers=N`
 processes, `workers=1` this process), `serial` or `ray`. The results are
 the same for any worker count, and an episode that raises is counted in
