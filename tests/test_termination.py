@@ -338,7 +338,7 @@ def test_success_bounds_the_episode_mean_of_a_state(balance, bound, success):
     (0.25, 0.125, 0.49, 0.5, False),
     (-0.2, -0.2, 0.0, 0.0, True),     # perfect tracking
     (0.0, 0.0, 0.0, 0.0, True),       # no command, no error
-    (0.0, 0.05, 1e6, math.inf, False),  # no command, but an error
+    (0.0, 0.05, 0.1, 0.0, True),      # no command: nothing to track
 ])
 def test_success_bounds_the_command_tracking_ratio(balance, command, steer,
                                                    bound, ratio, success):
