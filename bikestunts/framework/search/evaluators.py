@@ -48,19 +48,33 @@ def _evaluate_chunk(objective, candidates, generation_seed):
   return results
 
 
-def _worker_init():
+def _worker_init(main_pid):
   """Pool worker initializer. Ctrl-C reaches the whole process group, and
-  only the main process handles it (it closes the pool); a worker whose
-  parent died (kill -9) exits instead of waiting for work forever."""
+  only the main process handles it (it closes the pool); a worker whose main
+  process died (kill -9) exits instead of waiting for work forever."""
   signal.signal(signal.SIGINT, signal.SIG_IGN)
-  parent = os.getppid()
+  threading.Thread(target=_exit_without, args=(main_pid,),
+                   daemon=True).start()
 
-  def watch():
-    while os.getppid() == parent:
-      time.sleep(1.0)
-    os._exit(1)  # pylint: disable=protected-access
 
-  threading.Thread(target=watch, daemon=True).start()
+def _exit_without(main_pid):
+  """Exits this worker once the main process is gone."""
+  # A spawned worker is the main process's child until the main dies; one
+  # started by a forkserver, or after the main died, checks the pid.
+  child = os.getppid() == main_pid
+  while (os.getppid() == main_pid) if child else _exists(main_pid):
+    time.sleep(1.0)
+  os._exit(1)  # pylint: disable=protected-access
+
+
+def _exists(pid):
+  try:
+    os.kill(pid, 0)
+  except ProcessLookupError:
+    return False
+  except PermissionError:
+    pass
+  return True
 
 
 def chunk(items, num_chunks):
@@ -210,7 +224,8 @@ class ProcessEvaluator(Evaluator):
     if self._pool is None:
       self._pool = futures.ProcessPoolExecutor(
           self.workers, mp_context=multiprocessing.get_context(
-              self.start_method), initializer=_worker_init)
+              self.start_method), initializer=_worker_init,
+          initargs=(os.getpid(),))
     return self._pool
 
   def _restart(self):
