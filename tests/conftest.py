@@ -8,7 +8,7 @@ import pytest
 
 UNIT = {'test_states.py', 'test_actions.py', 'test_termination.py',
         'test_rewards.py', 'test_success.py', 'test_tasks.py',
-        'test_control_step.py', 'test_evaluate.py'}
+        'test_control_step.py', 'test_evaluate.py', 'test_environment.py'}
 
 
 def pytest_collection_modifyitems(items):

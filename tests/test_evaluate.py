@@ -1,8 +1,6 @@
-"""bikestunts-eval runs its episodes through the evaluators: the same
-results for any worker count, and an episode that raises is a counted
-failure."""
+"""bikestunts-eval runs its episodes through the evaluators: an episode that
+raises is a counted failure (any worker count: test_evaluate_workers.py)."""
 
-import json
 
 import numpy as np
 import pytest
@@ -54,19 +52,3 @@ def test_an_episode_that_raises_is_a_counted_failure():
   seeds_run = evaluate.evaluate(cfg, LinearPolicy(4, 1, weight=WEIGHT,
                                                   bias=np.zeros(1)), 4, 3)
   assert seeds_run == good
-
-
-def test_results_are_the_same_for_any_worker_count(tmp_path, capsys):
-  (tmp_path / 'run.yaml').write_text(OmegaConf.to_yaml(_config(60)))
-  LinearPolicy(4, 1, weight=WEIGHT, bias=np.zeros(1)).save(
-      tmp_path / 'best.policy')
-  lines = []
-  for extra in (['workers=1'], ['workers=2'], ['evaluator=serial']):
-    evaluate.main([f'policy={tmp_path}/best.policy', 'episodes=5', 'seed=4',
-                   *extra])
-    lines.append(json.loads(capsys.readouterr().out.strip().splitlines()[-1]))
-  assert lines[0] == lines[1] == lines[2]
-  assert lines[0]['failures'] == 0 and lines[0]['episodes'] == 5
-  for key in ('success_rate', 'mean_return', 'mean_upright_s', 'fell',
-              'diverged', 'mean_abs_handlebar_error'):
-    assert key in lines[0]

@@ -11,6 +11,7 @@ riding pose in the bicycle frame.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from typing import Callable, Dict, Optional, Sequence
 
 import numpy as np
@@ -84,31 +85,25 @@ def _front_brake(t: Targets, v: float, dt: float) -> None:
   t.front_brake = v
 
 
-def _pelvis_rate(axis):
-  def apply(t: Targets, v: float, dt: float) -> None:
-    t.pelvis[axis] = np.clip(t.pelvis[axis] + v * dt, -PELVIS_LIMIT,
-                             PELVIS_LIMIT)
-  return apply
+# Per-axis actions: module-level functions bound to their axis with
+# functools.partial (called, not built, at every step).
+def _pelvis_rate(t: Targets, v: float, dt: float, *, axis: int) -> None:
+  t.pelvis[axis] = np.clip(t.pelvis[axis] + v * dt, -PELVIS_LIMIT,
+                           PELVIS_LIMIT)
 
 
-def _torso_rate(axis):
-  def apply(t: Targets, v: float, dt: float) -> None:
-    t.torso[axis] = np.clip(t.torso[axis] + v * dt, -TORSO_LIMIT, TORSO_LIMIT)
-  return apply
+def _torso_rate(t: Targets, v: float, dt: float, *, axis: int) -> None:
+  t.torso[axis] = np.clip(t.torso[axis] + v * dt, -TORSO_LIMIT, TORSO_LIMIT)
 
 
-def _pelvis_target(axis):
-  def apply(t: Targets, v: float, dt: float) -> None:
-    del dt
-    t.pelvis[axis] = v
-  return apply
+def _pelvis_target(t: Targets, v: float, dt: float, *, axis: int) -> None:
+  del dt
+  t.pelvis[axis] = v
 
 
-def _torso_target(axis):
-  def apply(t: Targets, v: float, dt: float) -> None:
-    del dt
-    t.torso[axis] = v
-  return apply
+def _torso_target(t: Targets, v: float, dt: float, *, axis: int) -> None:
+  del dt
+  t.torso[axis] = v
 
 
 _ACTIONS = [
@@ -123,26 +118,30 @@ _ACTIONS = [
     Action('front_brake', 'τ_f', 'front brake torque', 'N m', 0.0, None,
            _front_brake, needs='front_brake'),
     Action('pelvis_forward_rate', 'ẋ (paper: ż)', 'pelvis motion forward',
-           'm/s', -1.0, 1.0, _pelvis_rate(0)),
+           'm/s', -1.0, 1.0, functools.partial(_pelvis_rate, axis=0)),
     Action('pelvis_left_rate', 'ẏ (paper: ẋ)', 'pelvis motion to the left',
-           'm/s', -1.0, 1.0, _pelvis_rate(1)),
+           'm/s', -1.0, 1.0, functools.partial(_pelvis_rate, axis=1)),
     Action('pelvis_up_rate', 'ż (paper: ẏ)', 'pelvis motion up', 'm/s',
-           -1.0, 1.0, _pelvis_rate(2)),
+           -1.0, 1.0, functools.partial(_pelvis_rate, axis=2)),
     Action('torso_sagittal_rate', 'φ̇', 'torso motion in the sagittal plane',
-           'rad/s', -3.0, 3.0, _torso_rate(0)),
+           'rad/s', -3.0, 3.0, functools.partial(_torso_rate, axis=0)),
     Action('torso_coronal_rate', 'ψ̇', 'torso motion in the coronal plane',
-           'rad/s', -3.0, 3.0, _torso_rate(1)),
+           'rad/s', -3.0, 3.0, functools.partial(_torso_rate, axis=1)),
     Action('torso_transverse_rate', 'χ̇', 'torso motion in the transverse '
-           'plane', 'rad/s', -3.0, 3.0, _torso_rate(2)),
+           'plane', 'rad/s', -3.0, 3.0,
+           functools.partial(_torso_rate, axis=2)),
     Action('pelvis_forward_target', 'x̃ (paper: z̃)', 'desired pelvis '
-           'position, forward', 'm', -0.15, 0.15, _pelvis_target(0)),
+           'position, forward', 'm', -0.15, 0.15,
+           functools.partial(_pelvis_target, axis=0)),
     Action('pelvis_left_target', 'ỹ (paper: x̃)', 'desired pelvis position, '
-           'to the left', 'm', -0.15, 0.15, _pelvis_target(1)),
+           'to the left', 'm', -0.15, 0.15,
+           functools.partial(_pelvis_target, axis=1)),
     Action('pelvis_up_target', 'z̃ (paper: ỹ)', 'desired pelvis position, '
-           'up', 'm', -0.15, 0.15, _pelvis_target(2)),
+           'up', 'm', -0.15, 0.15,
+           functools.partial(_pelvis_target, axis=2)),
     Action('torso_sagittal_target', 'φ̃', 'desired torso orientation in the '
            'sagittal plane (> 0 bent forward)', 'rad', -0.6, 0.6,
-           _torso_target(0)),
+           functools.partial(_torso_target, axis=0)),
 ]
 
 ACTIONS: Dict[str, Action] = {a.name: a for a in _ACTIONS}
