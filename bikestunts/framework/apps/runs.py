@@ -27,15 +27,43 @@ GROUPS = ('bike', 'terrain', 'rider', 'sim', 'evaluator')
 NODES = ('task', 'bike', 'terrain', 'rider')  # what a run.yaml must hold
 
 
+ZOO_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), 'zoo')
+ZOO_PREFIX = 'zoo:'
+
+
+def zoo_names() -> list:
+  """The tasks with a policy in the zoo (bikestunts/zoo/<task>/best.policy)."""
+  if not os.path.isdir(ZOO_DIR):
+    return []
+  return sorted(n for n in os.listdir(ZOO_DIR)
+                if os.path.isfile(os.path.join(ZOO_DIR, n, 'best.policy')))
+
+
+def zoo_path(name: str) -> str:
+  """The zoo policy of task `name`.
+
+  Raises:
+    ConfigError: naming the zoo's policies if there is none of that name.
+  """
+  if name not in zoo_names():
+    raise ConfigError(f'policy=zoo:{name}: no such zoo policy; valid: '
+                      f'{[ZOO_PREFIX + n for n in zoo_names()]}')
+  return os.path.join(ZOO_DIR, name, 'best.policy')
+
+
 def load_policy(value: Any) -> Tuple[str, policies.Policy]:
-  """(absolute path, policy) of `policy=<file>`.
+  """(absolute path, policy) of `policy=<file>` or `policy=zoo:<task>`.
 
   Raises:
     ConfigError: if the file is missing or not a bikestunts policy file.
   """
   if not isinstance(value, str) or not value:
     raise ConfigError(f'policy={config_lib.show(value)}: must be a policy '
-                      'file written by bikestunts-train (best.policy)')
+                      'file written by bikestunts-train (best.policy) or '
+                      f'zoo:<task> (one of {zoo_names()})')
+  if value.startswith(ZOO_PREFIX):
+    value = zoo_path(value[len(ZOO_PREFIX):])
   path = os.path.abspath(os.path.expanduser(value))
   if not os.path.isfile(path):
     raise ConfigError(f'policy={value}: no such file')

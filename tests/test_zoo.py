@@ -1,0 +1,56 @@
+"""The policy zoo: every shipped policy loads by name and performs its task
+on a few fresh episodes (the full 100-episode scores are in the zoo's
+README and docs/)."""
+
+import json
+import os
+
+import pytest
+from omegaconf import OmegaConf
+
+from bikestunts.framework.apps import evaluate
+from bikestunts.framework.apps import runs
+from bikestunts.framework.search import evaluators
+
+# A few fresh episodes per zoo task (the eval seed is not the training's),
+# and the share of them that must succeed.
+CHECKS = {'balance_steer': (4, 0.75)}
+
+
+def test_every_zoo_entry_is_checked_and_complete():
+  assert runs.zoo_names() == sorted(CHECKS)
+  for name in runs.zoo_names():
+    folder = os.path.dirname(runs.zoo_path(name))
+    for f in ('best.policy', 'run.yaml', 'COMMAND', 'result.json'):
+      assert os.path.isfile(os.path.join(folder, f)), (name, f)
+    command = open(os.path.join(folder, 'COMMAND')).read().strip()
+    assert command.startswith('bikestunts-train') and '\n' not in command
+    result = json.load(open(os.path.join(folder, 'result.json')))
+    assert result['task'] == name
+
+
+@pytest.mark.parametrize('name', sorted(CHECKS))
+def test_zoo_policy_performs_its_task(name):
+  episodes, share = CHECKS[name]
+  path, policy = runs.load_policy(f'zoo:{name}')
+  cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
+  result = evaluate.evaluate(cfg, policy, episodes, seed=5,
+                             evaluator=evaluators.SerialEvaluator())
+  assert result['failures'] == 0
+  assert result['success_rate'] >= share, result
+
+
+def test_unknown_zoo_name_lists_the_zoo(capsys):
+  with pytest.raises(SystemExit) as exit_info:
+    evaluate.main(['policy=zoo:nosuch', 'episodes=1'])
+  assert exit_info.value.code == 2
+  err = capsys.readouterr().err
+  assert "policy=zoo:nosuch: no such zoo policy; valid: ['zoo:" in err, err
+
+
+def test_eval_scores_a_zoo_policy_by_name(capsys):
+  assert evaluate.main(['policy=zoo:balance_steer', 'episodes=2',
+                        'workers=1', 'seed=3']) == 0
+  line = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+  assert line['task'] == 'balance_steer' and line['episodes'] == 2
+  assert line['policy'] == runs.zoo_path('balance_steer')
