@@ -9,9 +9,12 @@ import pytest
 UNIT = {'test_states.py', 'test_actions.py', 'test_termination.py',
         'test_rewards.py', 'test_success.py', 'test_tasks.py',
         'test_control_step.py', 'test_evaluate.py', 'test_environment.py'}
+# Files with only some tests in the tier: those whose names start so.
+UNIT_TESTS = {'test_cli.py': ('test_eval_good_input', 'test_eval_bad_input')}
 
 
 def pytest_collection_modifyitems(items):
   for item in items:
-    if os.path.basename(str(item.fspath)) in UNIT:
+    name = os.path.basename(str(item.fspath))
+    if name in UNIT or item.name.startswith(UNIT_TESTS.get(name, ('\0',))):
       item.add_marker(pytest.mark.unit)
