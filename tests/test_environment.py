@@ -39,9 +39,19 @@ def test_environment_specs_period_and_time_limit():
   while not step.last():
     step = env.step(np.zeros(2))
     steps += 1
-  assert steps <= 7  # the horizon is the time limit (or it fell sooner)
-  if step.discount == 1.0:  # ran out of time, not fallen
-    assert steps == 7
+  # The horizon ends it (0.07 s: too soon to fall), not as a failure.
+  assert steps == 7 and step.discount == 1.0
+
+
+def test_environment_renders_the_decorated_scene_by_default():
+  """The Environment is for watching: its default scene carries the visual
+  geoms (spokes, rims, the rider's skin) that the search's scene leaves
+  out; the collision geoms are the same."""
+  cfg = _cfg('task.horizon=3')
+  shown = rollout.environment(cfg, seed=0).physics.model
+  bare = rollout.environment(cfg, seed=0, decorate=False).physics.model
+  assert shown.ngeom > bare.ngeom
+  assert (sum(shown.geom_contype != 0) == sum(bare.geom_contype != 0))
 
 
 def test_environment_seed_gives_the_fast_loops_initial_state():

@@ -2,6 +2,8 @@
 raises is a counted failure (any worker count: test_evaluate_workers.py)."""
 
 
+import json
+
 import numpy as np
 import pytest
 from hydra import compose, initialize_config_module
@@ -52,3 +54,42 @@ def test_an_episode_that_raises_is_a_counted_failure():
   seeds_run = evaluate.evaluate(cfg, LinearPolicy(4, 1, weight=WEIGHT,
                                                   bias=np.zeros(1)), 4, 3)
   assert seeds_run == good
+
+
+def test_summary_aggregates_the_episodes_as_run_one_by_one(tmp_path, capsys):
+  """eval's JSON line on a policy file made for the test: every field is
+  the aggregate of the same episodes run one by one with run_episode from
+  the seeds episode_seeds(seed ^ EVAL_SALT), the success rate included (the
+  bound on mean |roll| is set between the episodes' values, so some succeed
+  and some do not)."""
+  from bikestunts.tasks import rollout  # pylint: disable=import-outside-toplevel
+  cfg = _config(60)
+  cfg['task']['success'] = {'max_mean_abs': {'roll': 1.0}}
+  policy = LinearPolicy(4, 1, weight=0.3 * WEIGHT, bias=np.array([0.05]))
+  seeds = rollout.episode_seeds(7 ^ evaluate.EVAL_SALT, 6)
+  task, physics = rollout.build(cfg)
+  episodes = [rollout.run_episode(task, physics, policy, s) for s in seeds]
+  rolls = sorted(e.mean_abs['roll'] for e in episodes)
+  cfg['task']['success'] = {'max_mean_abs': {'roll': (rolls[2] + rolls[3])
+                                             / 2}}
+  task, physics = rollout.build(cfg)
+  episodes = [rollout.run_episode(task, physics, policy, s) for s in seeds]
+  assert sum(e.success for e in episodes) == 3
+  (tmp_path / 'run.yaml').write_text(OmegaConf.to_yaml(cfg))
+  policy.save(tmp_path / 'best.policy')
+  assert evaluate.main([f'policy={tmp_path}/best.policy', 'episodes=6',
+                        'seed=7', 'workers=1']) == 0
+  line = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+  assert line == {
+      'policy': str(tmp_path / 'best.policy'),
+      'task': 'balance_steer', 'bike': 'road', 'terrain': 'flat',
+      'episodes': 6, 'seed': 7,
+      'success_rate': 0.5,
+      'mean_return': pytest.approx(np.mean([e.ret for e in episodes])),
+      'mean_upright_s': pytest.approx(np.mean([e.upright_s
+                                               for e in episodes])),
+      'fell': sum(e.fallen for e in episodes),
+      'diverged': 0, 'failures': 0,
+      'mean_abs_roll': pytest.approx(np.mean([e.mean_abs['roll']
+                                              for e in episodes])),
+  }
