@@ -91,8 +91,10 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   search, objective = objective_lib.make_search(cfg, num_obs, num_actions)
   ckpt_path = os.path.join(out_dir, 'checkpoint.pkl')
   extra = {'wall_time': 0.0}
+  identity = run_identity(cfg)
   if os.path.exists(ckpt_path):
     state = checkpoint.load(ckpt_path)
+    check_same_run(state.get('config'), identity, out_dir)
     search.load_state_dict(state['search'])
     extra = state['extra']
     print(f'resumed at generation {search.generation}', flush=True)
@@ -127,7 +129,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       extra['wall_time'] = time.time() - start
       checkpoint.save(ckpt_path, {'search': search.state_dict(),
                                   'evaluator': evaluator.state_dict(),
-                                  'extra': extra})
+                                  'extra': extra, 'config': identity})
       left = search.generations - search.generation
       print(_progress(stats, len(candidates) / eval_time, steps / eval_time,
                       extra['wall_time'], left, evaluator.failures),
@@ -152,6 +154,50 @@ def _save_policy(policy, path: str) -> None:
   """Writes `path` whole or not at all (an interrupt never halves it)."""
   policy.save(path + '.tmp')
   os.replace(path + '.tmp', path)
+
+
+# What a resumed run may change: the generation limit and patience (to
+# extend a run), and the evaluation back-end (results are the same for any).
+RESUMABLE = ('resume', 'evaluator', 'algo.generations', 'algo.patience')
+
+
+def _flat(node, prefix=''):
+  out = {}
+  for k, v in node.items():
+    key = f'{prefix}{k}'
+    if isinstance(v, dict):
+      out.update(_flat(v, key + '.'))
+    else:
+      out[key] = v
+  return out
+
+
+def run_identity(cfg) -> Dict[str, Any]:
+  """The composed config, flattened, without what a resume may change."""
+  flat = _flat(OmegaConf.to_container(cfg, resolve=True))
+  return {k: v for k, v in flat.items()
+          if not any(k == r or k.startswith(r + '.') for r in RESUMABLE)}
+
+
+def check_same_run(saved: Optional[Dict[str, Any]], identity: Dict[str, Any],
+                   out_dir: str) -> None:
+  """Raises ConfigError if a checkpoint was written with another config.
+
+  Only `RESUMABLE` keys may differ between a run and its resumption.
+  """
+  if saved is None:  # a checkpoint from before configs were recorded
+    return
+  differ = sorted(k for k in set(saved) | set(identity)
+                  if saved.get(k, '<unset>') != identity.get(k, '<unset>'))
+  if differ:
+    shown = ', '.join(f'{k}: {config_lib.show(saved.get(k))} -> '
+                      f'{config_lib.show(identity.get(k))}'
+                      for k in differ[:4])
+    more = f' (and {len(differ) - 4} more)' if len(differ) > 4 else ''
+    raise config_lib.ConfigError(
+        f'{out_dir} holds a run with another config ({shown}{more}); resume '
+        f'it with its own settings (only {", ".join(RESUMABLE[2:])} and the '
+        'evaluator may change) or start a new run elsewhere')
 
 
 def validate(cfg, search, objective, evaluator, candidates, values):
