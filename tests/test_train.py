@@ -34,7 +34,9 @@ def test_train_writes_policy_tensorboard_and_checkpoint(tmp_path):
   proc = _train(out)
   assert 'gen   3' in proc.stdout  # terminal progress, one line a generation
   result = _result(out)
-  assert result['generations'] == 4 and result['best_value'] > 0
+  # 80 steps of 1 (upright) + 0.2 / (|error| + 0.05) (at most 4): a policy
+  # up for the whole 0.8 s scores over 80, none more than 400.
+  assert result['generations'] == 4 and 80 < result['best_value'] <= 400
   for name in ('best.policy', 'run.yaml', 'checkpoint.pkl', 'result.json'):
     assert (out / name).exists(), name
   assert any(f.startswith('events') for f in os.listdir(out / 'tb'))
@@ -43,6 +45,29 @@ def test_train_writes_policy_tensorboard_and_checkpoint(tmp_path):
   validation = plot.read_scalars(str(out), 'value/validation')
   assert sorted(validation) == [0, 1, 2, 3]
   assert result['best_value'] == pytest.approx(max(validation.values()))
+  # Every tag the README documents, for every generation.
+  from tensorboard.backend.event_processing import event_accumulator  # pylint: disable=import-outside-toplevel
+  events = event_accumulator.EventAccumulator(str(out / 'tb'), size_guidance={
+      event_accumulator.IMAGES: 0, event_accumulator.HISTOGRAMS: 0})
+  events.Reload()
+  tags = events.Tags()
+  for tag in ('value/best', 'value/mean', 'value/median', 'value/std',
+              'value/min', 'value/max', 'value/best_ever', 'value/validation',
+              'reward/upright', 'reward/inverse', 'network/species',
+              'network/hidden_nodes', 'network/enabled_connections',
+              'perf/eval_time_s', 'perf/sim_steps_per_s',
+              'failures/diverged_episodes', 'failures/failed_candidates'):
+    assert tag in tags['scalars'], tag
+    assert [e.step for e in events.Scalars(tag)] == [0, 1, 2, 3], tag
+  assert 'value/distribution' in tags['histograms']
+  assert 'network/best' in tags['images']  # drawn at generation 0
+  assert 'config' in str(tags['tensors'])  # the composed config as text
+  # The terms' shares add up to the generation's mean value.
+  mean = plot.read_scalars(str(out), 'value/mean')
+  shares = [plot.read_scalars(str(out), f'reward/{t}')
+            for t in ('upright', 'inverse')]
+  for g in mean:
+    assert shares[0][g] + shares[1][g] == pytest.approx(mean[g], rel=1e-5)
   evaluation = subprocess.run(
       [os.path.join(BIN, 'bikestunts-eval'), f'policy={out}/best.policy',
        'episodes=3', 'seed=5', 'workers=1'],
