@@ -12,6 +12,7 @@ from omegaconf import OmegaConf
 from dm_control import mjcf
 
 from bikestunts.framework.apps import export as export_lib
+from bikestunts.framework.rider import model as rider_model
 from bikestunts.framework.sim import scene as scene_lib
 
 CONF = os.path.join(os.path.dirname(__file__), '..', 'bikestunts', 'conf')
@@ -116,7 +117,7 @@ def test_export_opens_ready_to_ride(tmp_path, bike, terrain):
   assert np.abs(data.efc_pos[:data.nefc][rows]).max() < 1e-9
   # ctrl holds the pose: every servo's target is its joint's angle.
   joints = model.actuator_trnid[:, 0]
-  assert model.nu > 0
+  assert model.nu == len(rider_model.JOINTS)  # one servo per rider hinge
   np.testing.assert_array_equal(data.ctrl,
                                 data.qpos[model.jnt_qposadr[joints]])
 

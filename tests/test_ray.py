@@ -134,5 +134,5 @@ def test_ray_run_equals_serial_run(tmp_path, cluster):
   task, physics = rollout.build(cfg)
   episodes = [rollout.run_episode(task, physics, p, seed=11)
               for p in (policy, ray_policy)]
-  assert episodes[0].steps > 0
+  assert episodes[1].steps == episodes[0].steps
   assert episodes[1].ret == episodes[0].ret
