@@ -128,7 +128,8 @@ def test_eval_good_input(capsys, run):
 @pytest.mark.parametrize('args,expected', [
     (['policy={run}/none.policy'], ['none.policy: no such file']),
     (['policy={run}/corrupt.policy'], ['not a policy file']),
-    (['policy={run}/other.policy'], ['takes 5 observation(s)',
+    (['policy={run}/other.policy'], ['other.policy: it takes 5 '
+                                     'observation(s)',
                                      "task 'balance_steer' has 4 state(s)"]),
     (['config={run}/missing.yaml'], ['no run.yaml at', 'missing.yaml']),
     (['config={run}/malformed.yaml'], ['malformed.yaml is not valid YAML']),

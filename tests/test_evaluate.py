@@ -93,3 +93,23 @@ def test_summary_aggregates_the_episodes_as_run_one_by_one(tmp_path, capsys):
       'mean_abs_roll': pytest.approx(np.mean([e.mean_abs['roll']
                                               for e in episodes])),
   }
+
+
+def test_one_episode_and_all_failed_episodes():
+  """One episode reports its own mean |state|; when every episode raised,
+  the summary has no mean |state| (nothing ran) and counts the failures."""
+  cfg = _config()
+  one = evaluate.evaluate(cfg, LinearPolicy(4, 1, weight=WEIGHT,
+                                            bias=np.zeros(1)), 1, 3)
+  assert one['episodes'] == 1 and one['failures'] == 0
+  assert 0 < one['mean_abs_handlebar_error'] < 0.2
+
+  class Broken:
+    def act(self, t, obs):
+      raise RuntimeError('broken')
+
+  broken = evaluate.evaluate(cfg, Broken(), 3, 3,
+                             evaluators.SerialEvaluator(failed_value=-1.0))
+  assert broken['failures'] == 3 and broken['success_rate'] == 0.0
+  assert broken['mean_return'] == -1.0 and broken['mean_upright_s'] == 0.0
+  assert not any(k.startswith('mean_abs_') for k in broken)

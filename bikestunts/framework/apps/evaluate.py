@@ -62,9 +62,8 @@ class EpisodeOutcome:
     del generation_seed  # each episode has its own seed
     task, physics = _built(self.cfg_json)
     e = rollout.run_episode(task, physics, self.policy, seed)
-    return e.ret, dict(ret=e.ret, steps=e.steps, success=e.success,
-                       fallen=e.fallen, diverged=e.diverged,
-                       upright_s=e.upright_s,
+    return e.ret, dict(success=e.success, fallen=e.fallen,
+                       diverged=e.diverged, upright_s=e.upright_s,
                        **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()})
 
 
