@@ -1,0 +1,27 @@
+import sys, time, json, yaml, numpy as np
+sys.path.insert(0, '/tmp/stunts')
+import cmarun, hop_stunt
+
+def main():
+  out = sys.argv[1]; seed = int(sys.argv[2]) if len(sys.argv) > 2 else 0
+  pop, gens, K, sigma = 24, 60, int(json.loads(sys.argv[3]).pop('K', 4)) if len(sys.argv) > 3 else 4, 0.4
+  kw = json.loads(sys.argv[3]) if len(sys.argv) > 3 else {}
+  kw.pop('K', None)
+  cfg = hop_stunt.make_cfg(**kw)
+  val_seeds = list(range(10**6, 10**6 + 12))
+  logf = open(f'{out}/train.log', 'w')
+  def log(s): print(s, flush=True); logf.write(s + '\n'); logf.flush()
+  log(json.dumps(dict(pop=pop, gens=gens, K=K, sigma=sigma, seed=seed, trigger_d=hop_stunt.TRIGGER_D, hop_h=hop_stunt.HOP_H, kw=kw)))
+  yaml.safe_dump(cfg, open(f'{out}/config.yaml', 'w'))
+  x0 = hop_stunt.x0(len(cfg['stunt']['actions']), 2 if cfg['stunt'].get('lat_fb') == 'learn' else 0)
+  if len(sys.argv) > 4:   # warm start: a previous theta, then x0's remaining entries; optional sigma
+    prev = np.load(sys.argv[4]); x0[:len(prev)] = prev
+    if len(sys.argv) > 5: sigma = float(sys.argv[5])
+    if len(sys.argv) > 6: x0[-2:] = json.loads(sys.argv[6])
+  log('x0 ' + json.dumps(np.round(x0, 3).tolist()) + f' sigma {sigma}')
+  theta, val, wall = cmarun.train('hop_stunt', cfg, x0, sigma, pop, gens, K, seed, out, val_seeds, log=log, patience=12)
+  log(f'done best_val {val:.3f} wall {wall:.1f}s')
+  np.save(f'{out}/best_theta.npy', theta)
+
+if __name__ == '__main__':
+  main()
