@@ -22,10 +22,10 @@ def spline_cfg(points=POINTS):
   return {'family': 'spline', 'points_per_action': points, 'horizon': PIVOT_H}
 
 def make_cfg(speed=3.0, speed_noise=0.25, roll_noise=0.02, roll_rate_noise=0.2, cap=math.pi,
-             w_after=1.0, sit_after=False, points=POINTS, w_roll=0.0, torque=None, land_speed=None, balance=None):
+             w_after=1.0, sit_after=False, points=POINTS, w_roll=0.0, torque=None, land_speed=None, balance=None, reward='paper2'):
   cfg = compose_cfg('pivot')
   cfg['stunt'] = dict(cap=cap, w_after=w_after, sit_after=sit_after, points=points, w_roll=w_roll,
-                      land_speed=land_speed, balance=balance)
+                      land_speed=land_speed, balance=balance, reward=reward)
   cfg['task']['actions'] = list(ACTIONS)
   cfg['task']['horizon'] = int((T_TRIGGER + PIVOT_H + TRAIN_AFTER) / 0.01) + 1
   cfg['task']['initial'] = dict(speed=speed, speed_noise=speed_noise, roll_noise=roll_noise,
@@ -87,7 +87,11 @@ def episode(task, ph, theta, seed, recorder=None):
   up_after = 0.0 if t_down is None else t_end - t_down
   success = (t150 is not None and t150 <= 3.0 and t_down is not None and up_after >= AFTER - 1e-9)
   r1 = min(abs(turn), G['cap'])
-  ret = r1 + G['w_after'] * min(up_after, TRAIN_AFTER) - G['w_roll'] * max_roll
+  if G.get('reward', 'paper2') == 'gated':   # the balance reward counts fully only after a >= 150 deg turn
+    w = 1.0 if abs(yaw_up) >= TARGET else 0.1
+    ret = 2.0 * min(abs(yaw_up), G['cap']) + w * G['w_after'] * min(up_after, TRAIN_AFTER) - G['w_roll'] * max_roll
+  else:
+    ret = r1 + G['w_after'] * min(up_after, TRAIN_AFTER) - G['w_roll'] * max_roll
   return float(ret), dict(success=bool(success), turn_up=float(yaw_up), r_t1=float(turn), t150=t150,
                           t_down=None if t_down is None else t_down - t_piv, up_after=up_after,
                           rear_max=hr_max, max_roll=max_roll, fell=fell, total_yaw=total_yaw, t_end=t_end)

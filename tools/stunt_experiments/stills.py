@@ -8,7 +8,8 @@ def main():
   name, theta_path, outdir, seed = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
   times = [float(x) for x in sys.argv[5:]]
   mod = importlib.import_module(name)
-  cfg = mod.make_cfg()
+  import os
+  cfg = mod.make_cfg(**json.loads(os.environ.get('STUNT_KW', '{}')))
   task, ph = rollout.build(cfg, decorate=True)
   mod.setup(cfg, task, ph)
   theta = np.load(theta_path)
