@@ -44,17 +44,17 @@ def test_tracking_ratio_by_hand(balance_steer):
   """mean |error| / mean |command| over the steps, and succeeded() on both
   sides of the bound."""
   task, _ = balance_steer
-  for sums in (task._abs_sums, task._abs_errors, task._abs_commands):
+  for sums in (task._abs_sums, task._abs_commands):
     sums.clear()
   task.steps = task.spec.horizon
   task.fallen = task.diverged = False
-  task._abs_sums['handlebar_error'] = task._abs_errors['handlebar'] = (
+  task._abs_sums['handlebar_error'] = (
       0.02 * task.steps)
   task._abs_commands['handlebar'] = 0.1 * task.steps
   assert task.tracking_ratios() == {'handlebar': pytest.approx(0.2)}
   assert task.succeeded()
   # Within the 0.06 rad bound on the mean error, but 0.05 / 0.06 > 0.75.
-  task._abs_sums['handlebar_error'] = task._abs_errors['handlebar'] = (
+  task._abs_sums['handlebar_error'] = (
       0.05 * task.steps)
   task._abs_commands['handlebar'] = 0.06 * task.steps
   assert task.mean_abs()['handlebar_error'] <= 0.06

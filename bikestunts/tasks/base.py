@@ -201,8 +201,12 @@ class BikeTask(base.Task):
     self._actions = actions_lib.lookup(spec.actions)
     self._terms = rewards_lib.parse(spec.reward, spec.name)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
-    tracked += list(spec.success.max_mean_abs)
-    tracked += [f'{c}_error' for c in spec.success.tracking]
+    # States whose episode mean of |value| success looks at: its bounds, and
+    # the error states of the tracked commands.
+    self._abs_states = list(dict.fromkeys(
+        list(spec.success.max_mean_abs)
+        + [f'{c}_error' for c in spec.success.tracking]))
+    tracked += self._abs_states
     self._needed = states_lib.lookup(list(dict.fromkeys(tracked)))
     self.control: Optional[rider_control.RiderControl] = None
 
@@ -253,7 +257,6 @@ class BikeTask(base.Task):
     self.fallen = False
     self.diverged = False
     self._abs_sums = collections.defaultdict(float)
-    self._abs_errors = collections.defaultdict(float)  # by command
     self._abs_commands = collections.defaultdict(float)
     self._reward, self._scored_step = 0.0, -1
     self._term_sums = [0.0] * len(self._terms)
@@ -308,10 +311,9 @@ class BikeTask(base.Task):
       self.diverged = True
       return
     self._values = self._measure(physics)
-    for name in self.spec.success.max_mean_abs:
+    for name in self._abs_states:
       self._abs_sums[name] += abs(self._values[name])
     for name in self.spec.success.tracking:
-      self._abs_errors[name] += abs(self._values[name + '_error'])
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
     self.fallen = self._has_fallen(physics)
 
@@ -353,12 +355,11 @@ class BikeTask(base.Task):
       return 0.0
     if self._scored_step != self.steps:
       self._scored_step = self.steps
-      total, values, dt = 0.0, self._values, self.spec.control_dt
-      for k, t in enumerate(self._terms):
-        r = t(values, dt)
+      rewards = rewards_lib.term_values(self._terms, self._values,
+                                        self.spec.control_dt)
+      for k, r in enumerate(rewards):
         self._term_sums[k] += r
-        total += r
-      self._reward = total
+      self._reward = sum(rewards)
     return self._reward
 
   def get_termination(self, physics) -> Optional[float]:
@@ -384,7 +385,8 @@ class BikeTask(base.Task):
     error)."""
     out = {}
     for name in self.spec.success.tracking:
-      error, command = self._abs_errors[name], self._abs_commands[name]
+      error = self._abs_sums[name + '_error']
+      command = self._abs_commands[name]
       out[name] = error / command if command > 0 else 0.0
     return out
 

@@ -177,9 +177,12 @@ def _labelled(terms: List[Term], task: str) -> List[Term]:
   return out
 
 
+def term_values(terms: Sequence[Term], values: Values, dt: float
+                ) -> List[float]:
+  """Each term's value for one step, in order."""
+  return [t(values, dt) for t in terms]
+
+
 def evaluate(terms: Sequence[Term], values: Values, dt: float) -> float:
   """The reward of one step: the sum of the terms, in order."""
-  total = 0.0
-  for t in terms:
-    total += t(values, dt)
-  return total
+  return sum(term_values(terms, values, dt))

@@ -8,6 +8,8 @@ skips dm_env's TimeStep and observation dictionaries.
 from __future__ import annotations
 
 import dataclasses
+import functools
+import json
 import math
 from typing import Any, Dict, Mapping, Optional
 
@@ -131,6 +133,13 @@ def build(cfg: Mapping[str, Any], decorate: bool = False):
   task = task_lib.BikeTask(spec)
   task.check(physics)
   return task, physics
+
+
+@functools.lru_cache(maxsize=4)
+def build_once(cfg_json: str):
+  """`build` for a config given as JSON, once per process (workers of an
+  evaluator score many candidates or episodes on one scene)."""
+  return build(json.loads(cfg_json))
 
 
 def environment(cfg: Mapping[str, Any], seed: Optional[int] = None,

@@ -20,7 +20,6 @@ return). The last line printed is JSON with `success_rate`, `mean_return`,
 from __future__ import annotations
 
 import dataclasses
-import functools
 import json
 import sys
 from typing import Any, Dict, Optional, Sequence
@@ -42,12 +41,6 @@ OPTIONS = ('policy', 'episodes', 'seed', 'workers', 'config')
 EVAL_SALT = 0xE7A1
 
 
-@functools.lru_cache(maxsize=4)
-def _built(cfg_json: str):
-  """(task, physics) for a config, built once per process."""
-  return rollout.build(json.loads(cfg_json))
-
-
 @dataclasses.dataclass
 class EpisodeOutcome:
   """One evaluation episode, as an evaluator's objective.
@@ -60,7 +53,7 @@ class EpisodeOutcome:
 
   def __call__(self, seed: int, generation_seed: int):
     del generation_seed  # each episode has its own seed
-    task, physics = _built(self.cfg_json)
+    task, physics = rollout.build_once(self.cfg_json)
     e = rollout.run_episode(task, physics, self.policy, seed)
     return e.ret, dict(success=e.success, fallen=e.fallen,
                        diverged=e.diverged, upright_s=e.upright_s,

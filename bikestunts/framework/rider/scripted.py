@@ -61,12 +61,6 @@ def balance_handlebar(physics: physics_lib.BikePhysics) -> float:
   return float(_BALANCE(physics.roll(), physics.roll_rate()))
 
 
-def wheel_height(physics: physics_lib.BikePhysics,
-                 wheel: str = 'front_wheel') -> float:
-  """Height of the tire's lowest point above the ground (`tire_height`), m."""
-  return physics.tire_height(wheel)
-
-
 @dataclasses.dataclass
 class LiftResult:
   """Outcome of `front_wheel_lift`.
@@ -143,7 +137,7 @@ def front_wheel_lift(physics_or_bike: PhysicsOrBike = 'bmx',
       cmd.wheel_speed = burst
     control.step(cmd)
     times[i] = (i + 1) * dt
-    lift[i] = wheel_height(physics, 'front_wheel')
+    lift[i] = physics.tire_height('front_wheel')
     pitch[i], roll[i] = physics.pitch(), physics.roll()
     worst_gap = max(worst_gap, control.attachment_error())
   k = int(np.argmax(lift))

@@ -24,12 +24,6 @@ NEAT_ALGOS = ('neat_search',)
 FIXED_SIZE_FAMILIES = ('spline', 'mlp', 'linear', 'composite')
 
 
-@functools.lru_cache(maxsize=4)
-def _built(cfg_json: str):
-  """(task, physics) for a config, built once per process."""
-  return rollout.build(json.loads(cfg_json))
-
-
 @dataclasses.dataclass
 class EpisodeObjective:
   """Mean return of a candidate over the generation's K initial states.
@@ -55,7 +49,7 @@ class EpisodeObjective:
     return factory.build(candidate)
 
   def __call__(self, candidate, generation_seed: int):
-    task, physics = _built(self.cfg_json)
+    task, physics = rollout.build_once(self.cfg_json)
     policy = self.policy(candidate)
     episodes = [rollout.run_episode(task, physics, policy, s)
                 for s in rollout.episode_seeds(
