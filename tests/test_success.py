@@ -68,3 +68,19 @@ def test_tracking_ratio_by_hand(balance_steer):
   assert task.succeeded()
   task._abs_sums['handlebar_error'] = 0.07 * task.steps
   assert not task.succeeded()
+
+
+@pytest.mark.parametrize('override,message', [
+    ('task.success.tracking.handlebar=abc',
+     "task.success.tracking.handlebar='abc': must be a number >= 0"),
+    ('task.success.tracking.handlebar=-0.5',
+     'task.success.tracking.handlebar=-0.5: must be a number >= 0'),
+    ('task.success.max_mean_abs.handlebar_error=null',
+     'task.success.max_mean_abs.handlebar_error=null: must be a number >= 0'),
+    ('+task.success.tracking.steer=0.5',
+     "success.tracking: unknown command(s) ['steer']"),
+])
+def test_bad_success_bounds_fail_at_config_time(override, message):
+  with pytest.raises(ValueError) as e:
+    _build(override)
+  assert message in str(e.value)

@@ -188,6 +188,14 @@ class TaskSpec:
       raise config_lib.ConfigError(
           f'{context}.success.tracking: unknown command(s) {unknown}; valid: '
           f'{list(valid)}')
+    for key, bounds in (('max_mean_abs', spec.success.max_mean_abs),
+                        ('tracking', spec.success.tracking)):
+      for name, bound in dict(bounds).items():
+        if (isinstance(bound, bool) or not isinstance(bound, (int, float))
+            or not bound >= 0):
+          raise config_lib.ConfigError(
+              f'task.success.{key}.{name}={config_lib.show(bound)}: must be '
+              'a number >= 0')
     return spec
 
 
