@@ -33,10 +33,14 @@ class Arena:
     model: The MJCF root (the scene root the cycle is attached to).
     start_height: Ground height under the start position, m.
     start_pitch: Ground slope at the start, radians, nose-up positive.
+    features: What the stunt outcomes measure against (tasks/outcomes.py):
+      'curb': {x, height}; 'obstacle': {x, geom}; 'steps': {edges (x of
+      each drop), height}. Empty for plain ground.
   """
   model: mjcf.RootElement
   start_height: float = 0.0
   start_pitch: float = 0.0
+  features: Dict[str, Any] = dataclasses.field(default_factory=dict)
 
 
 def _base(name: str) -> mjcf.RootElement:
@@ -193,7 +197,8 @@ def stairs(name: str = 'stairs', count: int = 5, height: float = 0.15,
     _ground_geom(model, name=f'step{i}', type='box', material='stone',
                  pos=[x0 + depth / 2, 0, (top + bottom) / 2],
                  size=[depth / 2, width / 2, (top - bottom) / 2])
-  return Arena(model)
+  edges = [run_up + i * depth for i in range(count)]
+  return Arena(model, features={'steps': {'edges': edges, 'height': height}})
 
 
 def curb(name: str = 'curb', distance: float = 5.0, height: float = 0.12,
@@ -206,7 +211,7 @@ def curb(name: str = 'curb', distance: float = 5.0, height: float = 0.12,
   _ground_geom(model, name='curb', type='box', material='concrete',
                pos=[distance + length / 2, 0, height / 2],
                size=[length / 2, width / 2, height / 2])
-  return Arena(model)
+  return Arena(model, features={'curb': {'x': distance, 'height': height}})
 
 
 def obstacle(name: str = 'obstacle', distance: float = 6.0,
@@ -240,7 +245,8 @@ def obstacle(name: str = 'obstacle', distance: float = 6.0,
                  size=[depth / 2, length / 2, height / 2])
   else:
     raise ValueError(f"obstacle shape {shape!r}; valid: ['box', 'cylinder']")
-  return Arena(model)
+  return Arena(model, features={'obstacle': {'x': distance, 'height': height,
+                                             'geom': 'obstacle'}})
 
 
 BUILDERS: Dict[str, Callable[..., Arena]] = {

@@ -1,0 +1,241 @@
+"""Stunt outcomes on constructed trajectories, and each stunt's success rule.
+
+A trajectory here is a list of `outcomes.Sample`s (tire heights, contacts,
+hub positions, yaw) fed to `Outcomes.add`, as `after_step` does with the
+measured ones; the expected outcomes are counted by hand.
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_module
+from omegaconf import OmegaConf
+
+from bikestunts.tasks import outcomes as outcomes_lib
+from bikestunts.tasks import rollout
+
+DT = 0.01
+
+
+def _build(task):
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=[f'task={task}', 'algo=cma',
+                                      'policy=spline'])
+  return rollout.build(OmegaConf.to_container(cfg, resolve=True))
+
+
+@pytest.fixture(scope='module', params=['curb', 'endo_lift', 'pivot',
+                                        'bunny_hop'])
+def stunt(request):
+  task, physics = _build(request.param)
+  task.initialize_episode(physics)
+  return request.param, task
+
+
+def sample(hf=0.0, hr=0.0, cf=None, cr=None, xf=1.0, xr=0.0, zf=0.0, zr=0.0,
+           yaw=0.0, xy=(0.0, 0.0), touched=False):
+  """A step's sample; a tire below 2 cm is in contact unless told."""
+  return outcomes_lib.Sample(
+      height={'front_wheel': hf, 'rear_wheel': hr},
+      contact={'front_wheel': hf < 0.02 if cf is None else cf,
+               'rear_wheel': hr < 0.02 if cr is None else cr},
+      hub_x={'front_wheel': xf, 'rear_wheel': xr},
+      bottom_z={'front_wheel': zf, 'rear_wheel': zr}, yaw=yaw,
+      xy=np.array(xy, float), touched_obstacle=touched)
+
+
+def run(task, samples, fall_at=None):
+  """Feeds `samples` (one per step from t = DT) into a fresh accumulator;
+  returns the outcomes."""
+  out = task.outcomes
+  out.values = {n: 0.0 for n in out.names}
+  out._yaw, out._unwrapped, out._xy0 = samples[0].yaw, 0.0, samples[0].xy
+  out._runs = {'front': 0, 'rear': 0, 'both': 0}
+  out._turn0 = out._landed_at = out._climbed_at = None
+  out._was_up = False
+  for k, s in enumerate(samples[1:], start=1):
+    out.add(s, k * DT, upright=fall_at is None or k < fall_at)
+    if fall_at is not None and k >= fall_at:
+      break
+  return dict(out.values)
+
+
+def test_tire_up_runs_heights_and_clearance(stunt):
+  _, task = stunt
+  # 5 steps level; 30 steps rear up 0.25 m on the front wheel (an endo); 10
+  # level; 20 steps both up (min height 0.3 m at the top); 10 level.
+  traj = ([sample()] * 6 + [sample(hr=0.25)] * 30 + [sample()] * 10
+          + [sample(hf=0.4, hr=0.3)] * 20 + [sample()] * 10)
+  v = run(task, traj)
+  assert v['rear_up_s'] == pytest.approx(0.30)
+  assert v['front_up_s'] == 0.0
+  assert v['both_up_s'] == pytest.approx(0.20)
+  assert v['max_rear_height_m'] == pytest.approx(0.3)
+  assert v['max_front_height_m'] == pytest.approx(0.4)
+  assert v['max_clearance_m'] == pytest.approx(0.3)
+  # Landed at step 66 (t = 0.66 s); upright to t = 0.75 s.
+  assert v['after_landing_s'] == pytest.approx(0.09)
+  assert v['upright_s'] == pytest.approx(0.75)
+
+
+def test_a_tire_just_under_two_cm_is_not_up(stunt):
+  _, task = stunt
+  v = run(task, [sample()] + [sample(hr=0.0199, cr=False)] * 50)
+  assert v['rear_up_s'] == 0.0 and v['both_up_s'] == 0.0
+
+
+def test_wheelie_run_needs_the_rear_tire_on_the_ground(stunt):
+  _, task = stunt
+  v = run(task, [sample()] + [sample(hf=0.1)] * 20
+          + [sample(hf=0.1, hr=0.05)] * 5 + [sample(hf=0.1)] * 40)
+  assert v['front_up_s'] == pytest.approx(0.40)   # the longer run counts
+  assert v['both_up_s'] == pytest.approx(0.05)
+
+
+def test_heading_change_unwraps_through_pi(stunt):
+  """A pivot from yaw 170 deg turning left by 200 deg (through ±180) with
+  the rear up: heading change 200 deg, all of it within the rear-up run."""
+  _, task = stunt
+  yaws = np.radians(170 + np.linspace(0, 200, 101))
+  yaws = (yaws + np.pi) % (2 * np.pi) - np.pi
+  traj = [sample(yaw=yaws[0])] + [sample(hr=0.1, yaw=y) for y in yaws[1:]]
+  traj += [sample(yaw=yaws[-1])] * 10
+  v = run(task, traj)
+  assert v['heading_change_deg'] == pytest.approx(200, abs=1e-6)
+  assert v['rear_up_turn_deg'] == pytest.approx(200 - 2, abs=1e-6)
+  assert v['rear_up_s'] == pytest.approx(1.00)
+
+
+def test_distance_and_upright_after_a_fall(stunt):
+  _, task = stunt
+  traj = [sample(xy=(k * 0.03, k * 0.04)) for k in range(100)]
+  v = run(task, traj, fall_at=50)
+  assert v['upright_s'] == pytest.approx(0.49)     # the fall step is not up
+  assert v['distance_m'] == pytest.approx(50 * 0.05)
+
+
+def test_curb_outcomes():
+  task, physics = _build('curb')
+  task.initialize_episode(physics)
+  x, h = 5.0, 0.12
+  assert task.outcomes.features['curb'] == {'x': x, 'height': h}
+  traj = [sample(xf=3.0, xr=2.0)]
+  traj += [sample(xf=x + 0.1, xr=x - 0.9, zf=h)] * 10   # front on top
+  traj += [sample(xf=x + 1.2, xr=x + 0.06, zf=h, zr=h - 0.02)] * 300
+  v = run(task, traj, fall_at=250)
+  assert v['front_climbed'] == 1.0 and v['curb_climbed'] == 1.0
+  assert v['after_climb_s'] == pytest.approx((249 - 11) * DT)
+  assert v['feature_distance_m'] == pytest.approx(x - (x + 1.2))
+  # The rear hub past the face but its tire below the top: not climbed.
+  v = run(task, [sample(xf=3.0, xr=2.0)]
+          + [sample(xf=x + 1.2, xr=x + 0.1, zf=h, zr=h - 0.04)] * 10)
+  assert v['front_climbed'] == 1.0 and v['curb_climbed'] == 0.0
+
+
+def test_obstacle_outcomes():
+  task, physics = _build('bunny_hop')
+  task.initialize_episode(physics)
+  x = task.outcomes.features['obstacle']['x']
+  v = run(task, [sample(xf=x - 2, xr=x - 3)]
+          + [sample(xf=x + 1.1, xr=x + 0.1)] * 5)
+  assert v['obstacle_passed'] == 1.0 and v['obstacle_touched'] == 0.0
+  v = run(task, [sample(xf=x - 2, xr=x - 3), sample(touched=True)])
+  assert v['obstacle_touched'] == 1.0 and v['obstacle_passed'] == 0.0
+
+
+def test_stairs_count_the_drops_the_rear_hub_passed():
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=['task=stairs'])
+  task, physics = rollout.build(OmegaConf.to_container(cfg, resolve=True))
+  task.initialize_episode(physics)
+  edges = task.outcomes.features['steps']['edges']
+  assert edges == pytest.approx([5.0, 5.8, 6.6, 7.4, 8.2])
+  v = run(task, [sample()] + [sample(xf=7.2, xr=6.7)] * 3)
+  assert v['steps_descended'] == 3.0
+  assert v['feature_distance_m'] == pytest.approx(5.0 - 7.2)
+
+
+# ---- each stunt's success rule on both sides of each criterion -------------
+
+GOOD = {
+    'curb': dict(curb_climbed=1.0, after_climb_s=3.0),
+    'endo_lift': dict(max_rear_height_m=0.2, phases_completed=2.0,
+                      max_front_height_m=0.05),
+    'pivot': dict(rear_up_turn_deg=150.0, after_landing_s=2.0),
+    'bunny_hop': dict(obstacle_passed=1.0, obstacle_touched=0.0,
+                      after_landing_s=2.0, both_up_s=0.1),
+}
+BAD = {   # each alone fails the rule
+    'curb': [dict(curb_climbed=0.0), dict(after_climb_s=2.99)],
+    'endo_lift': [dict(max_rear_height_m=0.199), dict(phases_completed=1.0),
+                  dict(max_front_height_m=0.051)],
+    'pivot': [dict(rear_up_turn_deg=149.0), dict(after_landing_s=1.99)],
+    'bunny_hop': [dict(obstacle_passed=0.0), dict(obstacle_touched=1.0),
+                  dict(after_landing_s=1.99), dict(both_up_s=0.0)],
+}
+
+
+def _set(task, values, fallen=False):
+  task.outcomes.values = {n: 0.0 for n in task.outcomes.names}
+  task.outcomes.values.update(values)
+  task.steps, task.fallen, task.diverged, task.done = 10, fallen, False, True
+
+
+def test_stunt_success_rules(stunt):
+  name, task = stunt
+  _set(task, GOOD[name])
+  assert task.succeeded(), name
+  # A fall after the stunt does not undo it; a diverged simulation does.
+  _set(task, GOOD[name], fallen=True)
+  assert task.succeeded()
+  task.diverged = True
+  assert not task.succeeded()
+  for bad in BAD[name]:
+    _set(task, {**GOOD[name], **bad})
+    assert not task.succeeded(), (name, bad)
+
+
+def test_success_rules_name_only_measured_outcomes(stunt):
+  name, task = stunt
+  rule = task.spec.success
+  used = set(rule.at_least) | set(rule.at_most)
+  assert used and used <= set(task.outcomes.names), name
+
+
+def test_unknown_outcome_is_a_config_error():
+  from bikestunts.framework.config import ConfigError
+  with pytest.raises(ConfigError, match=r'task.success.at_least.lift_m: '
+                     'unknown outcome'):
+    with initialize_config_module(config_module='bikestunts.conf',
+                                  version_base=None):
+      cfg = compose('train', overrides=['task=curb',
+                                        '+task.success.at_least.lift_m=1'])
+    rollout.build(OmegaConf.to_container(cfg, resolve=True))
+
+
+def test_an_outcome_the_terrain_lacks_is_a_config_error():
+  from bikestunts.framework.config import ConfigError
+  with pytest.raises(ConfigError, match='curb_climbed: an outcome this '
+                     'terrain does not have'):
+    with initialize_config_module(config_module='bikestunts.conf',
+                                  version_base=None):
+      cfg = compose('train', overrides=['task=curb', 'terrain=flat'])
+    rollout.build(OmegaConf.to_container(cfg, resolve=True))
+
+
+def test_final_reward_by_hand():
+  term = outcomes_lib.parse_final(
+      [{'outcome': 'max_front_height_m', 'scale': -10, 'offset': 0.05}],
+      'x')[0]
+  assert outcomes_lib.final_value(term, {'max_front_height_m': 0.08}) == (
+      pytest.approx(-0.3))
+  assert outcomes_lib.final_value(term, {'max_front_height_m': 0.01}) == 0.0
+  capped = outcomes_lib.parse_final([{'outcome': 'max_rear_height_m',
+                                      'scale': 5, 'cap': 0.3}], 'x')[0]
+  assert outcomes_lib.final_value(capped, {'max_rear_height_m': 0.5}) == (
+      pytest.approx(1.5))
+  assert outcomes_lib.final_value(capped, {'max_rear_height_m': 0.2}) == (
+      pytest.approx(1.0))
