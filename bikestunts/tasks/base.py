@@ -19,11 +19,13 @@ import numpy as np
 from dm_control.suite import base
 from dm_env import specs
 
-from bikestunts.tasks import actions as actions_lib
-from bikestunts.framework.sim import physics as physics_lib
-from bikestunts.tasks import rewards as rewards_lib
-from bikestunts.framework.rider import control as rider_control
 from bikestunts.framework import config as config_lib
+from bikestunts.framework.rider import control as rider_control
+from bikestunts.framework.sim import physics as physics_lib
+from bikestunts.tasks import actions as actions_lib
+from bikestunts.tasks import outcomes as outcomes_lib
+from bikestunts.tasks import phases as phases_lib
+from bikestunts.tasks import rewards as rewards_lib
 from bikestunts.tasks import states as states_lib
 
 P = physics_lib.P
@@ -94,7 +96,11 @@ class Success:
   """What counts as success in evaluation.
 
   Attributes:
-    upright_steps: Control steps the cycle must stay up (None: the horizon).
+    upright_steps: Control steps the cycle must stay up; None: the whole
+      episode, which must end at its horizon or its last phase's end (0: a
+      fall does not fail the episode by itself).
+    at_least: Outcome name (tasks/outcomes.py) -> its lowest passing value.
+    at_most: Outcome name -> its highest passing value.
     max_mean_abs: State name -> bound on the episode mean of |state|.
     tracking: Command name -> bound on the ratio of the episode means of
       |command error| and |command| (the error state is
@@ -102,6 +108,8 @@ class Success:
       about 1, whatever the schedule drew; 0 is perfect tracking.
   """
   upright_steps: Optional[int] = None
+  at_least: Mapping[str, float] = dataclasses.field(default_factory=dict)
+  at_most: Mapping[str, float] = dataclasses.field(default_factory=dict)
   max_mean_abs: Mapping[str, float] = dataclasses.field(default_factory=dict)
   tracking: Mapping[str, float] = dataclasses.field(default_factory=dict)
 
@@ -113,8 +121,14 @@ class TaskSpec:
   Attributes:
     name: Task name.
     states: Observed states (Table 1 names, `states.STATES`).
-    actions: Policy actions (Table 2 names, `actions.ACTIONS`).
-    reward: Reward terms (see `rewards`).
+    actions: Actions the searched policy drives (Table 2 names,
+      `actions.ACTIONS`).
+    reward: Step-reward terms (see `rewards`).
+    final_reward: Terms on the outcomes paid once as the episode ends
+      ({outcome, scale, offset, cap}: scale · min(max(outcome − offset, 0),
+      cap); tasks/outcomes.py).
+    phases: The stunt's phases (tasks/phases.py); empty: one phase, the
+      searched policy throughout.
     horizon: Episode length in control steps (the paper: 1000).
     control_dt: Control period, s (the paper: 0.01).
     episodes: Initial states per policy evaluation (K).
@@ -132,6 +146,8 @@ class TaskSpec:
   states: Sequence[str]
   actions: Sequence[str]
   reward: Sequence[Mapping[str, Any]]
+  final_reward: Sequence[Mapping[str, Any]] = ()
+  phases: Sequence[Any] = ()
   horizon: int = 1000
   control_dt: float = 0.01
   episodes: int = 3
@@ -182,6 +198,25 @@ class TaskSpec:
     states_lib.lookup(spec.states, f'{context}.states')
     actions_lib.lookup(spec.actions, f'{context}.actions')
     rewards_lib.parse(spec.reward, spec.name)
+    spec.final_reward = outcomes_lib.parse_final(spec.final_reward,
+                                                 'task.final_reward')
+    spec.phases = phases_lib.parse(spec.phases, spec.actions, 'task.phases')
+    for p in spec.phases:
+      if p.reward is not None:
+        rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')
+      signal = p.end.get('signal')
+      if signal is not None and signal not in states_lib.STATES and (
+          signal not in outcomes_lib.ALL):
+        raise config_lib.ConfigError(
+            f'task.phases.{p.name}.end.signal={config_lib.show(signal)}: '
+            'not a state or an outcome; valid: '
+            f'{sorted(states_lib.STATES) + sorted(outcomes_lib.ALL)}')
+    for key in ('at_least', 'at_most'):
+      outcomes_lib.check_names(list(getattr(spec.success, key)),
+                               outcomes_lib.ALL, f'task.success.{key}')
+    if spec.success.upright_steps is not None:
+      config_lib.check_int('task.success.upright_steps',
+                           spec.success.upright_steps, 0)
     states_lib.lookup(spec.success.max_mean_abs, f'{context}.success')
     unknown = sorted(set(spec.success.tracking) - set(valid))
     if unknown:
@@ -189,13 +224,20 @@ class TaskSpec:
           f'{context}.success.tracking: unknown command(s) {unknown}; valid: '
           f'{list(valid)}')
     for key, bounds in (('max_mean_abs', spec.success.max_mean_abs),
-                        ('tracking', spec.success.tracking)):
+                        ('tracking', spec.success.tracking),
+                        ('at_least', spec.success.at_least),
+                        ('at_most', spec.success.at_most)):
       for name, bound in dict(bounds).items():
         if (isinstance(bound, bool) or not isinstance(bound, (int, float))
             or not bound >= 0):
           raise config_lib.ConfigError(
               f'task.success.{key}.{name}={config_lib.show(bound)}: must be '
               'a number >= 0')
+    if (not spec.reward and not spec.final_reward
+        and not any(p.reward for p in spec.phases)):
+      raise config_lib.ConfigError(
+          'task.reward: empty, and no task.final_reward or phase reward; '
+          'a task needs something to optimize')
     return spec
 
 
@@ -207,8 +249,34 @@ class BikeTask(base.Task):
     self.spec = spec
     self._states = states_lib.lookup(spec.states)
     self._actions = actions_lib.lookup(spec.actions)
+    self._phases = list(spec.phases)
+    # Every action any source drives, in a fixed order (the recorded ones).
+    self._all_actions = actions_lib.lookup(list(dict.fromkeys(
+        list(spec.actions) + phases_lib.actions_of(self._phases))))
+    self._by_name = {a.name: a for a in self._all_actions}
+    self._slot = {a.name: k for k, a in enumerate(self._all_actions)}
+    self._phase_frozen = [[phases_lib.load_frozen(s) for s in p.frozen]
+                          for p in self._phases]
+    self._phase_hold = [[(self._by_name[n], float(v))
+                         for n, v in dict(p.hold).items()]
+                        for p in self._phases]
+    # Step-reward terms: the task's, and each phase's own (labelled
+    # '<phase>/<label>'); _phase_terms[i] indexes the terms of phase i.
     self._terms = rewards_lib.parse(spec.reward, spec.name)
+    shared = list(range(len(self._terms)))
+    self._phase_terms = []
+    for p in self._phases:
+      if p.reward is None:
+        self._phase_terms.append(shared)
+        continue
+      own = rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')
+      start = len(self._terms)
+      self._terms += [dataclasses.replace(t, label=f'{p.name}/{t.label}')
+                      for t in own]
+      self._phase_terms.append(list(range(start, len(self._terms))))
+    self._final = list(spec.final_reward)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
+    tracked += phases_lib.states_of(self._phases)
     # States whose episode mean of |value| success looks at: its bounds, and
     # the error states of the tracked commands.
     self._abs_states = list(dict.fromkeys(
@@ -224,7 +292,19 @@ class BikeTask(base.Task):
     bike = physics.scene.bike
     if physics.scene.rider is None:
       raise ValueError(f'task {self.spec.name!r} needs a rider (rider=adult)')
-    actions_lib.check_bike(self._actions, bike, self.spec.name)
+    actions_lib.check_bike(self._all_actions, bike, self.spec.name)
+    available = outcomes_lib.names(physics.scene.arena.features)
+    terrain = physics.scene.arena.model.model
+    for key in ('at_least', 'at_most'):
+      outcomes_lib.check_names(list(getattr(self.spec.success, key)),
+                               available,
+                               f'task.success.{key} (terrain {terrain!r})')
+    outcomes_lib.check_names([t['outcome'] for t in self._final], available,
+                             f'task.final_reward (terrain {terrain!r})')
+    outcomes_lib.check_names(
+        [s for s in phases_lib.signals_of(self._phases)
+         if s not in states_lib.STATES], available,
+        f'task.phases end.signal (terrain {terrain!r})')
     for s in self._needed:
       if s.needs == 'steer' and bike.is_unicycle:
         raise ValueError(f'task {self.spec.name!r}: state {s.name!r} needs a '
@@ -268,12 +348,25 @@ class BikeTask(base.Task):
     self._abs_commands = collections.defaultdict(float)
     self._reward, self._scored_step = 0.0, -1
     self._term_sums = [0.0] * len(self._terms)
+    self._final_sums = [0.0] * len(self._final)
     self._values = self._measure(physics)
+    self.outcomes.reset(physics)
+    self.phase, self.phase_start, self.done = 0, 0.0, False
+    self.step_phase = 0
+    self.applied = np.full(len(self._all_actions), np.nan)
+    if self._phases:
+      phases_lib.apply_start(self._phases[0], self.targets, init.speed,
+                             physics)
+      for frozen in {id(f): f for fs in self._phase_frozen for f in fs
+                     }.values():
+        if hasattr(frozen.policy, 'reset'):
+          frozen.policy.reset()
 
   def _bind(self, physics: physics_lib.BikePhysics) -> None:
     """What depends only on the scene: the rider's control layer and the
     per-geom masks of the fall check (np.isin per step costs ~20 µs)."""
     self.control = rider_control.RiderControl(physics, self.spec.control_dt)
+    self.outcomes = outcomes_lib.Outcomes(physics, self.spec.control_dt)
     tires = [physics.model.name2id(P + w + '_tire', 'geom')
              for w in ('rear_wheel', 'front_wheel') if physics.has_joint(w)]
     self._world_geom = physics.model.geom_bodyid == 0
@@ -301,12 +394,30 @@ class BikeTask(base.Task):
   def before_step(self, action, physics: physics_lib.BikePhysics) -> None:
     """Maps normalized actions onto the rider's targets and servos."""
     action = np.asarray(action, float).tolist()  # Python floats: faster
+    self.step_phase = self.phase  # the phase this step runs in
+    if not self._phases:
+      pairs = zip(self._actions, action)
+    else:
+      k = self.phase
+      pairs = list(zip(self._actions, action)) if self._phases[k].search else []
+      for frozen in self._phase_frozen[k]:
+        out = np.asarray(frozen.act(self.policy_time, self._values)).tolist()
+        pairs += [(self._by_name[n], v) for n, v in zip(frozen.actions, out)]
+      pairs += self._phase_hold[k]
+      self.applied[:] = np.nan
     dt = self.spec.control_dt
-    for a, value in zip(self._actions, action):
+    for a, value in pairs:
       value = min(max(value, -1.0), 1.0)
+      self.applied[self._slot[a.name]] = value
       high = a.high if a.high is not None else physics.brake_limit('front')
       a.apply(self.targets, a.low + (value + 1.0) * 0.5 * (high - a.low), dt)
     self.control.apply(self.targets.command())
+
+  @property
+  def policy_time(self) -> float:
+    """The searched policy's clock: time since the current phase started
+    (the episode's time without phases)."""
+    return self.context.time - self.phase_start
 
   def after_step(self, physics: physics_lib.BikePhysics) -> None:
     """Advances time and commands; measures states; checks for a fall."""
@@ -324,6 +435,25 @@ class BikeTask(base.Task):
     for name in self.spec.success.tracking:
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
     self.fallen = self._has_fallen(physics)
+    self.outcomes.update(physics, self.context.time, not self.fallen)
+    if self._phases and not self.fallen:
+      self._advance_phase(physics)
+
+  def _advance_phase(self, physics) -> None:
+    """Ends the current phase if its end condition holds."""
+    spec = self._phases[self.phase]
+    signals = {**self._values, **self.outcomes.values}
+    if not phases_lib.ended(spec, self.context.time - self.phase_start,
+                            signals):
+      return
+    self.outcomes.values['phases_completed'] = self.phase + 1.0
+    if self.phase + 1 == len(self._phases):
+      self.done = True
+      return
+    self.phase += 1
+    self.phase_start = self.context.time
+    phases_lib.apply_start(self._phases[self.phase], self.targets,
+                           self.spec.initial.speed, physics)
 
   def _has_fallen(self, physics) -> bool:
     term = self.spec.termination
@@ -359,29 +489,57 @@ class BikeTask(base.Task):
     same value); each term's value is added to its episode sum.
     """
     del physics
-    if self.diverged or self.fallen:
+    if self.diverged:
       return 0.0
     if self._scored_step != self.steps:
       self._scored_step = self.steps
-      rewards = rewards_lib.term_values(self._terms, self._values,
-                                        self.spec.control_dt)
-      for k, r in enumerate(rewards):
-        self._term_sums[k] += r
-      self._reward = sum(rewards)
+      reward = 0.0
+      if not self.fallen:
+        index = (self._phase_terms[self.phase] if self._phases
+                 else range(len(self._terms)))
+        terms = [self._terms[k] for k in index] if self._phases else self._terms
+        rewards = rewards_lib.term_values(terms, self._values,
+                                          self.spec.control_dt)
+        for k, r in zip(index, rewards):
+          self._term_sums[k] += r
+        reward = sum(rewards)
+      if self._final and self._ending():
+        for k, term in enumerate(self._final):
+          value = outcomes_lib.final_value(term, self.outcomes.values)
+          self._final_sums[k] += value
+          reward += value
+      self._reward = reward
     return self._reward
+
+  def _ending(self) -> bool:
+    return self.fallen or self.done or self.steps >= self.spec.horizon
 
   def get_termination(self, physics) -> Optional[float]:
     del physics
     if self.diverged or self.fallen:
       return 0.0
-    if self.steps >= self.spec.horizon:
+    if self.steps >= self.spec.horizon or self.done:
       return 1.0
     return None
 
   # ---- evaluation --------------------------------------------------------
   def reward_terms(self) -> Dict[str, float]:
-    """Each reward term's sum over the episode so far, by label."""
-    return {t.label: v for t, v in zip(self._terms, self._term_sums)}
+    """Each reward term's sum over the episode so far, by label (final
+    terms as 'final/<outcome>', numbered where an outcome repeats)."""
+    out = {t.label: v for t, v in zip(self._terms, self._term_sums)}
+    for k, (term, v) in enumerate(zip(self._final, self._final_sums)):
+      label = f"final/{term['outcome']}"
+      out[label if label not in out else f'{label}_{k}'] = v
+    return out
+
+  def outcome_values(self) -> Dict[str, float]:
+    """The episode's outcomes so far (tasks/outcomes.py)."""
+    return dict(self.outcomes.values)
+
+  @property
+  def action_names(self) -> list:
+    """Every action any phase drives (the order of `applied`)."""
+    return [a.name for a in self._all_actions]
 
   def mean_abs(self) -> Dict[str, float]:
     """Episode mean of |state| for the success criteria' states."""
@@ -400,11 +558,17 @@ class BikeTask(base.Task):
 
   def succeeded(self) -> bool:
     """Whether the finished episode meets the task's success criteria."""
-    needed = self.spec.success.upright_steps or self.spec.horizon
-    if self.diverged or self.fallen or self.steps < needed:
+    rule = self.spec.success
+    if self.diverged:
+      return False
+    if rule.upright_steps is None:
+      if self.fallen or not (self.done or self.steps >= self.spec.horizon):
+        return False
+    elif self.steps - self.fallen < rule.upright_steps:
       return False
     means, ratios = self.mean_abs(), self.tracking_ratios()
-    return (all(means[k] <= v for k, v in
-                self.spec.success.max_mean_abs.items())
-            and all(ratios[k] <= v for k, v in
-                    self.spec.success.tracking.items()))
+    out = self.outcomes.values
+    return (all(means[k] <= v for k, v in rule.max_mean_abs.items())
+            and all(ratios[k] <= v for k, v in rule.tracking.items())
+            and all(out[k] >= v for k, v in rule.at_least.items())
+            and all(out[k] <= v for k, v in rule.at_most.items()))

@@ -37,6 +37,7 @@ class Episode:
       neither happened), s.
     reward_terms: Each reward term's sum over the episode, by label (they
       add up to `ret` unless the simulation diverged).
+    outcomes: The stunt outcomes (tasks/outcomes.py).
   """
   ret: float
   steps: int
@@ -46,6 +47,7 @@ class Episode:
   mean_abs: Dict[str, float]
   upright_s: float
   reward_terms: Dict[str, float] = dataclasses.field(default_factory=dict)
+  outcomes: Dict[str, float] = dataclasses.field(default_factory=dict)
 
 
 def substeps(physics: physics_lib.BikePhysics, task: task_lib.BikeTask) -> int:
@@ -54,7 +56,7 @@ def substeps(physics: physics_lib.BikePhysics, task: task_lib.BikeTask) -> int:
 
 
 def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
-                policy, seed: int) -> Episode:
+                policy, seed: int, recorder=None) -> Episode:
   """Runs one episode from the initial state drawn with `seed`.
 
   Args:
@@ -63,6 +65,8 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
     policy: Anything with `act(t, obs) -> normalized actions` (and
       optionally `reset()`).
     seed: Seed of the initial state and command schedules.
+    recorder: Optionally called as recorder(task, physics) after each
+      control step (`trajectory.Recorder`).
   """
   task._random = np.random.RandomState(seed)  # pylint: disable=protected-access
   task.initialize_episode(physics)
@@ -74,7 +78,7 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
   advance = task.control.advance
   total = 0.0
   for _ in range(task.spec.horizon):
-    action = policy.act(task.context.time, task.observation_vector())
+    action = policy.act(task.policy_time, task.observation_vector())
     task.before_step(action, physics)
     try:
       advance()
@@ -85,6 +89,8 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
       task.diverged = True
       break
     task.after_step(physics)
+    if recorder is not None and not task.diverged:
+      recorder(task, physics)
     total += task.get_reward(physics)
     if task.get_termination(physics) is not None:
       break
@@ -95,7 +101,8 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
                  mean_abs=task.mean_abs(),
                  upright_s=(task.steps - (task.fallen or task.diverged))
                  * task.spec.control_dt,
-                 reward_terms=task.reward_terms())
+                 reward_terms=task.reward_terms(),
+                 outcomes=task.outcome_values())
 
 
 def check_control_dt(control_dt: float, timestep: float,

@@ -19,6 +19,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf import errors as omegaconf_errors
 
 from bikestunts import policies
+from bikestunts.policies import zoo
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.apps import cli
 
@@ -27,29 +28,9 @@ GROUPS = ('bike', 'terrain', 'rider', 'sim', 'evaluator')
 NODES = ('task', 'bike', 'terrain', 'rider')  # what a run.yaml must hold
 
 
-ZOO_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), 'zoo')
-ZOO_PREFIX = 'zoo:'
-
-
-def zoo_names() -> list:
-  """The tasks with a policy in the zoo (bikestunts/zoo/<task>/best.policy)."""
-  if not os.path.isdir(ZOO_DIR):
-    return []
-  return sorted(n for n in os.listdir(ZOO_DIR)
-                if os.path.isfile(os.path.join(ZOO_DIR, n, 'best.policy')))
-
-
-def zoo_path(name: str) -> str:
-  """The zoo policy of task `name`.
-
-  Raises:
-    ConfigError: naming the zoo's policies if there is none of that name.
-  """
-  if name not in zoo_names():
-    raise ConfigError(f'policy=zoo:{name}: no such zoo policy; valid: '
-                      f'{[ZOO_PREFIX + n for n in zoo_names()]}')
-  return os.path.join(ZOO_DIR, name, 'best.policy')
+ZOO_PREFIX = zoo.PREFIX
+zoo_names = zoo.names
+zoo_path = zoo.path
 
 
 def load_policy(value: Any) -> Tuple[str, policies.Policy]:

@@ -1,0 +1,44 @@
+"""The policy zoo: trained policies shipped in the package.
+
+`bikestunts/zoo/<task>/` holds `best.policy`, the `run.yaml` it was trained
+with and `COMMAND`, the command that trained it. `zoo:<task>` names one
+wherever a policy file is expected (`bikestunts-eval policy=zoo:curb`, a
+task phase's `frozen: [zoo:balance_steer]`).
+"""
+
+from __future__ import annotations
+
+import os
+
+from bikestunts.framework.config import ConfigError
+
+ZOO_DIR = os.path.join(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))), 'zoo')
+PREFIX = 'zoo:'
+
+
+def names() -> list:
+  """The tasks with a policy in the zoo (bikestunts/zoo/<task>/best.policy)."""
+  if not os.path.isdir(ZOO_DIR):
+    return []
+  return sorted(n for n in os.listdir(ZOO_DIR)
+                if os.path.isfile(os.path.join(ZOO_DIR, n, 'best.policy')))
+
+
+def path(name: str) -> str:
+  """The zoo policy of task `name`.
+
+  Raises:
+    ConfigError: naming the zoo's policies if there is none of that name.
+  """
+  if name not in names():
+    raise ConfigError(f'policy=zoo:{name}: no such zoo policy; valid: '
+                      f'{[PREFIX + n for n in names()]}')
+  return os.path.join(ZOO_DIR, name, 'best.policy')
+
+
+def resolve(value: str) -> str:
+  """The file a policy reference names: `zoo:<task>` or a path."""
+  if value.startswith(PREFIX):
+    return path(value[len(PREFIX):])
+  return os.path.abspath(os.path.expanduser(value))

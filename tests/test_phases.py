@@ -1,0 +1,192 @@
+"""Task phases: who drives which action, when a phase ends, what it pays."""
+
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_module
+from omegaconf import OmegaConf
+
+from bikestunts import policies
+from bikestunts.framework.config import ConfigError
+from bikestunts.tasks import rollout
+from bikestunts.tasks import trajectory
+
+
+def _cfg(task, *overrides):
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=[f'task={task}', 'algo=cma',
+                                      'policy=spline', *overrides])
+  return OmegaConf.to_container(cfg, resolve=True)
+
+
+class Clock:
+  """A searched policy that returns a constant and logs the times it saw."""
+
+  def __init__(self, n, value=0.3):
+    self.n, self.value, self.times = n, value, []
+
+  def act(self, t, obs):
+    del obs
+    self.times.append(t)
+    return np.full(self.n, self.value)
+
+
+@pytest.fixture(scope='module')
+def endo():
+  task, physics = rollout.build(_cfg('endo_lift'))
+  clock = Clock(3)
+  rows = trajectory.Recorder()
+  episode = rollout.run_episode(task, physics, clock, 0, recorder=rows)
+  return task, episode, clock, rows.arrays()
+
+
+def test_endo_phases_run_their_times_and_end_the_episode(endo):
+  task, episode, _, rows = endo
+  counts = np.bincount(rows['phase'], minlength=3)
+  if episode.fallen:  # a constant lift may throw the rider: still ordered
+    assert (np.diff(rows['phase']) >= 0).all()
+  else:
+    assert counts.tolist() == [50, 100, 100]  # 0.5 s, 1.0 s, 1.0 s
+    assert episode.steps == 250 < task.spec.horizon
+    assert episode.outcomes['phases_completed'] == 3.0
+
+
+def test_the_searched_policy_sees_its_phase_clock(endo):
+  """It acts only while a `search` phase runs, at times 0, 0.01, ... from
+  that phase's start."""
+  _, _, clock, rows = endo
+  lift = int((rows['phase'] == 1).sum())
+  assert len(clock.times) >= lift
+  # run_episode asks the policy every step; the lift's steps see 0.00-0.99.
+  first = int(np.argmax(rows['phase'] == 1))
+  seen = np.array(clock.times[first:first + lift])
+  assert seen == pytest.approx(np.arange(lift) * 0.01)
+
+
+def test_sources_of_each_action_by_phase(endo):
+  """approach: the brake held off, the pelvis not driven (NaN); lift: the
+  searched values; recover: brake off and pelvis home; steering from the
+  frozen balance policy in every phase."""
+  task, _, _, rows = endo
+  names = list(rows and task.action_names)
+  assert names == ['front_brake', 'pelvis_up_target',
+                   'pelvis_forward_target', 'steer_rate']
+  a, phase = rows['actions'], rows['phase']
+  approach, lift, recover = (a[phase == k] for k in range(3))
+  assert (approach[:, 0] == -1.0).all()
+  assert np.isnan(approach[:, 1:3]).all()
+  assert lift[:, :3] == pytest.approx(0.3)
+  if len(recover):
+    assert (recover[:, :3] == [-1.0, 0.0, 0.0]).all()
+  assert np.isfinite(a[:, 3]).all() and np.ptp(a[:, 3]) > 0
+
+
+def test_phase_start_settings_apply():
+  """endo_lift's lift starts standing: the seat weld is off from then."""
+  task, physics = rollout.build(_cfg('endo_lift'))
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  clock = Clock(3, value=0.0)
+  seated = []
+  for _ in range(60):
+    task.before_step(clock.act(task.policy_time, None), physics)
+    task.control.advance()
+    task.after_step(physics)
+    seated.append(task.targets.seated)
+  assert seated[:49] == [True] * 49 and seated[50:] == [False] * 10
+
+
+def test_a_signal_ends_the_approach():
+  """curb's approach ends on the first step that the curb face is less
+  than 1.2 m ahead of the front hub; the lift starts its clock there."""
+  task, physics = rollout.build(_cfg('curb'))
+  seen = []
+  rollout.run_episode(
+      task, physics, Clock(2, 0.0), 3,
+      recorder=lambda t, p: seen.append(
+          (t.phase, t.outcomes.values['feature_distance_m'])))
+  phase = np.array([p for p, _ in seen])
+  distance = np.array([d for _, d in seen])
+  switch = int(np.argmax(phase == 1))
+  assert switch > 0 and (phase[:switch] == 0).all()
+  assert distance[switch - 1] >= 1.2 > distance[switch]
+
+
+def test_final_reward_is_paid_once_and_adds_up(endo):
+  task, episode, _, _ = endo
+  terms = episode.reward_terms
+  assert set(terms) == {'final/max_rear_height_m', 'final/phases_completed',
+                        'final/max_front_height_m'}
+  o = episode.outcomes
+  assert terms['final/max_rear_height_m'] == pytest.approx(
+      5 * min(o['max_rear_height_m'], 0.3))
+  assert terms['final/phases_completed'] == o['phases_completed']
+  assert terms['final/max_front_height_m'] == pytest.approx(
+      -10 * max(0.0, o['max_front_height_m'] - 0.05))
+  assert episode.ret == pytest.approx(sum(terms.values()))
+  del task
+
+
+def test_environment_runs_the_same_phases():
+  """The dm_control Environment runs the same task code: same return and
+  outcomes as run_episode for the same initial state and actions."""
+  cfg = _cfg('endo_lift')
+  task, physics = rollout.build(cfg)
+  episode = rollout.run_episode(task, physics, Clock(3), 5)
+  env = rollout.environment(cfg, decorate=False)
+  env.task._random = np.random.RandomState(5)
+  ts, total = env.reset(), 0.0
+  while not ts.last():
+    ts = env.step(np.full(3, 0.3))
+    total += ts.reward or 0.0
+  assert total == pytest.approx(episode.ret)
+  assert env.task.outcome_values() == episode.outcomes
+
+
+def test_frozen_policy_is_the_zoo_file():
+  task, _ = rollout.build(_cfg('curb'))
+  frozen = task._phase_frozen[0][0]
+  assert frozen.source == 'zoo:balance_steer'
+  assert [s.name for s in frozen.states] == ['handlebar', 'handlebar_error',
+                                             'roll', 'roll_rate']
+  assert frozen.actions == ('steer_rate',)
+  zoo = policies.load(rollout.build.__globals__['task_lib'].phases_lib
+                      .zoo.path('balance_steer'))
+  obs = np.array([0.1, -0.2, 0.3, 0.05])
+  assert frozen.policy.act(0.0, obs) == pytest.approx(zoo.act(0.0, obs))
+
+
+@pytest.mark.parametrize('phase,key,value,message', [
+    (1, 'frozen', ['zoo:nothing'], 'no such zoo policy'),
+    (0, 'hold', {'steer_rate': 0.0},
+     "hold.steer_rate: already driven by frozen 'zoo:balance_steer'"),
+    (0, 'search', True,
+     'hold.front_brake: already driven by the searched policy'),
+    (1, 'hold', {'steer_rate': 0.0}, 'already driven by frozen'),
+    (1, 'reward', [{'term': 'upright'}], None),
+    (0, 'end', {'signal': 'pitch'}, 'exactly one of above: or below:'),
+    (0, 'end', {'after': 1}, r"unknown key\(s\) \['after'\]"),
+    (0, 'end', {'signal': 'lift_height', 'above': 1},
+     'not a state or an outcome'),
+    (0, 'start', {'sitting': True}, r"unknown key\(s\) \['sitting'\]"),
+    (0, 'hold', {'front_brake': 2}, 'must be a normalized action'),
+    (0, 'name', 'lift', 'phase names must be unique'),
+    (0, 'end', {'time': 0}, 'end.time'),
+    (0, 'colour', 'red', 'colour'),
+])
+def test_bad_phases_fail_at_config_time(phase, key, value, message):
+  cfg = _cfg('endo_lift')
+  cfg['task']['phases'][phase][key] = value
+  if message is None:
+    rollout.build(cfg)  # a valid change
+    return
+  with pytest.raises((ConfigError, ValueError), match=message):
+    rollout.build(cfg)
+
+
+def test_an_action_driven_twice_fails():
+  cfg = _cfg('curb', 'task.actions=[steer_rate,rear_accel]')
+  with pytest.raises(ConfigError, match="action 'steer_rate' is driven by "
+                     "both the searched policy and frozen "
+                     "'zoo:balance_steer'"):
+    rollout.build(cfg)
