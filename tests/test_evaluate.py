@@ -80,7 +80,15 @@ def test_summary_aggregates_the_episodes_as_run_one_by_one(tmp_path, capsys):
   assert evaluate.main([f'policy={tmp_path}/best.policy', 'episodes=6',
                         'seed=7', 'workers=1']) == 0
   line = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-  assert line == {
+  outcomes = {f'outcome/{k}': pytest.approx(np.mean([e.outcomes[k]
+                                                      for e in episodes]))
+              for k in episodes[0].outcomes}
+  assert outcomes['outcome/upright_s'] == line['mean_upright_s']
+  bound = cfg['task']['success']['max_mean_abs']['roll']
+  passed = {
+      'passed/upright': np.mean([not e.fallen for e in episodes]),
+      f'passed/mean_abs_roll<={bound:g}': 0.5}
+  assert line == {**outcomes, **passed,
       'policy': str(tmp_path / 'best.policy'),
       'task': 'balance_steer', 'bike': 'road', 'terrain': 'flat',
       'episodes': 6, 'seed': 7,

@@ -18,6 +18,7 @@ control_dt: 0.01      # s, the paper's control period
 fall_roll: 0.8        # rad: beyond this lean the ride has failed
 video: null           # path of an MP4 to render (headless, follow camera)
 still: null           # path of a PNG of the last frame (follow camera)
+record: null          # policy rides: path of an .npz of the trajectory (docs/recording.md)
 video_fps: 30
 video_width: 640
 video_height: 480

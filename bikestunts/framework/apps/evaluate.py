@@ -2,7 +2,7 @@
 
     bikestunts-eval policy=outputs/balance_steer/neat/seed_0/best.policy \\
         episodes=100 seed=123 [workers=N] [config=<run.yaml>] \\
-        [bike=bmx terrain=bumpy task.horizon=2000 ...]
+        [record=<file.npz>] [bike=bmx terrain=bumpy task.horizon=2000 ...]
 
 The task, cycle, terrain and rider come from the `run.yaml` that
 bikestunts-train wrote beside the policy (or `config=`). The app's own
@@ -14,13 +14,18 @@ processes, `workers=1` this process), `serial` or `ray`. The results are
 the same for any worker count, and an episode that raises is counted in
 `failures` (not a success, 0 s upright, the evaluator's failed_value as its
 return). The last line printed is JSON with `success_rate`, `mean_return`,
-`mean_upright_s`, `fell`, `diverged`, `failures` and `mean_abs_<state>`.
+`mean_upright_s`, `fell`, `diverged`, `failures`, `mean_abs_<state>`, the
+stunt outcomes' means over the episodes that ran (`outcome/<name>`,
+tasks/outcomes.py) and the fraction of all episodes meeting each of the
+task's success criteria (`passed/<criterion>`). `record=<file.npz>` saves
+every episode's trajectory (docs/recording.md).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import sys
 from typing import Any, Dict, Optional, Sequence
 
@@ -33,9 +38,10 @@ from bikestunts.framework.apps import runs
 from bikestunts.framework.search import checks
 from bikestunts.framework.search import evaluators
 from bikestunts.tasks import rollout
+from bikestunts.tasks import trajectory
 
 APP = 'bikestunts-eval'
-OPTIONS = ('policy', 'episodes', 'seed', 'workers', 'config')
+OPTIONS = ('policy', 'episodes', 'seed', 'workers', 'config', 'record')
 
 # Evaluation seeds live apart from training's generation seeds.
 EVAL_SALT = 0xE7A1
@@ -50,19 +56,45 @@ class EpisodeOutcome:
   """
   cfg_json: str
   policy: Any
+  record: bool = False
 
   def __call__(self, seed: int, generation_seed: int):
     del generation_seed  # each episode has its own seed
     task, physics = rollout.build_once(self.cfg_json)
-    e = rollout.run_episode(task, physics, self.policy, seed)
-    return e.ret, dict(success=e.success, fallen=e.fallen,
-                       diverged=e.diverged, upright_s=e.upright_s,
-                       **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()})
+    rows = trajectory.Recorder() if self.record else None
+    e = rollout.run_episode(task, physics, self.policy, seed, recorder=rows)
+    info = dict(success=e.success, fallen=e.fallen, diverged=e.diverged,
+                upright_s=e.upright_s, outcomes=e.outcomes,
+                passed=criteria(task, e),
+                **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()})
+    if rows is not None:
+      info['trajectory'] = rows.arrays()
+    return e.ret, info
+
+
+def criteria(task, episode: rollout.Episode) -> Dict[str, bool]:
+  """Whether the episode met each of the task's success criteria, by a
+  readable name ('max_rear_height_m>=0.2', 'upright', ...)."""
+  rule = task.spec.success
+  out = {'upright': (not episode.fallen and not episode.diverged
+                     if rule.upright_steps is None else
+                     episode.upright_s >= rule.upright_steps
+                     * task.spec.control_dt - 1e-9 and not episode.diverged)}
+  for k, v in rule.at_least.items():
+    out[f'{k}>={v:g}'] = episode.outcomes[k] >= v
+  for k, v in rule.at_most.items():
+    out[f'{k}<={v:g}'] = episode.outcomes[k] <= v
+  for k, v in rule.max_mean_abs.items():
+    out[f'mean_abs_{k}<={v:g}'] = episode.mean_abs[k] <= v
+  ratios = task.tracking_ratios()  # of the episode just run
+  for k, v in rule.tracking.items():
+    out[f'tracking_{k}<={v:g}'] = ratios[k] <= v
+  return out
 
 
 def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
-             evaluator: Optional[evaluators.Evaluator] = None
-             ) -> Dict[str, Any]:
+             evaluator: Optional[evaluators.Evaluator] = None,
+             record: Optional[str] = None) -> Dict[str, Any]:
   """Runs `episodes` episodes from initial states drawn with `seed`.
 
   Args:
@@ -71,6 +103,8 @@ def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
     episodes: Number of episodes.
     seed: Draws the episodes' initial states (salted with EVAL_SALT).
     evaluator: Runs the episodes (default: this process, serially).
+    record: If given, the .npz path of every episode's trajectory (the
+      episodes that raised have none).
 
   Returns:
     The summary; a failed episode (it raised) is not a success, was 0 s
@@ -80,7 +114,8 @@ def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
   evaluator = evaluator or evaluators.SerialEvaluator()
   seeds = rollout.episode_seeds(seed ^ EVAL_SALT, episodes)
   values = evaluator.map(EpisodeOutcome(json.dumps(cfg, sort_keys=True),
-                                        policy), seeds, seed ^ EVAL_SALT)
+                                        policy, bool(record)),
+                         seeds, seed ^ EVAL_SALT)
   ran = [info for info in evaluator.last_infos if info is not None]
   infos = [info or dict(success=False, upright_s=0.0, fallen=False,
                         diverged=False) for info in evaluator.last_infos]
@@ -96,6 +131,21 @@ def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
   for key in (ran[0] if ran else ()):
     if key.startswith('mean_abs_'):
       summary[key] = float(np.mean([r[key] for r in ran]))
+  for key in (ran[0]['outcomes'] if ran else ()):
+    summary[f'outcome/{key}'] = float(np.mean([r['outcomes'][key]
+                                               for r in ran]))
+  for key in (ran[0]['passed'] if ran else ()):
+    summary[f'passed/{key}'] = float(np.mean(
+        [bool(r and r['passed'][key]) for r in evaluator.last_infos]))
+  if record:
+    parts = []
+    for k, info in enumerate(evaluator.last_infos):
+      if info is not None:
+        rows = dict(info['trajectory'])
+        rows['episode'] = np.full(len(rows['episode']), k)
+        parts.append(rows)
+    task, _ = rollout.build_once(json.dumps(cfg, sort_keys=True))
+    trajectory.save(record, parts, task.action_names)
   return summary
 
 
@@ -134,7 +184,16 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     runs.check_fits(policy, path, task)
     evaluator = cli.check(make_evaluator, cfg['evaluator'], opts.workers)
     with evaluator:
-      result = evaluate(cfg, policy, episodes, seed, evaluator)
+      record = None
+      if opts.record is not None:
+        if not isinstance(opts.record, str):
+          raise config_lib.ConfigError(
+              f'record={config_lib.show(opts.record)}: must be a file path '
+              '(.npz)')
+        record = os.path.abspath(os.path.expanduser(opts.record))
+      result = evaluate(cfg, policy, episodes, seed, evaluator, record)
+      if record:
+        result['record'] = record
   print(json.dumps(dict(policy=path, **result)))
   return 0
 

@@ -37,11 +37,12 @@ from bikestunts.framework.sim import render
 from bikestunts.framework.rider import control as rider_control
 from bikestunts.framework.sim import scene as scene_lib
 from bikestunts.tasks import rollout
+from bikestunts.tasks import trajectory
 
 APP = 'bikestunts-play'
 # With policy=<file>: the app's options; the rest changes the run's config.
-POLICY_OPTIONS = ('seed', 'video', 'still', 'video_fps', 'video_width',
-                  'video_height')
+POLICY_OPTIONS = ('seed', 'video', 'still', 'record', 'video_fps',
+                  'video_width', 'video_height')
 CONTROLLER_OPTIONS = ('controller', 'duration', 'speed', 'kick_roll_rate',
                       'control_dt', 'fall_roll')
 
@@ -59,6 +60,8 @@ class RideResult:
     max_attach_err_m: Largest hand-grip / foot-pedal gap, m.
     max_abs_roll: Largest |roll|, rad.
     video_frames: Frames written (0 without video).
+    outcomes: A policy's episode: the task's stunt outcomes
+      (tasks/outcomes.py) and `success`.
   """
   upright_s: float
   fell: bool
@@ -68,6 +71,7 @@ class RideResult:
   max_attach_err_m: float
   max_abs_roll: float
   video_frames: int = 0
+  outcomes: Optional[dict] = None
 
 
 def ride(physics: physics_lib.BikePhysics,
@@ -146,23 +150,30 @@ def run_policy(cfg: DictConfig, task, physics, policy) -> RideResult:
   beside it); `cfg` (conf/play.yaml) gives the seed, video and still."""
   recorder = _recorder(cfg)
   player = _Recording(policy, task, physics, recorder)
+  rows = trajectory.Recorder() if cfg.record else None
   try:
-    episode = rollout.run_episode(task, physics, player, int(cfg.seed))
+    episode = rollout.run_episode(task, physics, player, int(cfg.seed),
+                                  recorder=rows)
   finally:
     if recorder is not None:
       recorder.close()
   _write_still(cfg, physics)
-  return _summary(episode.upright_s, episode.fallen,
-                  player.speeds or [physics.forward_speed()],
-                  player.attach or [0.0],
-                  player.rolls or [abs(physics.roll())],
-                  task.spec.control_dt, recorder)
+  if rows is not None:
+    trajectory.save(os.path.abspath(os.path.expanduser(cfg.record)),
+                    [rows.arrays()], task.action_names)
+  result = _summary(episode.upright_s, episode.fallen,
+                    player.speeds or [physics.forward_speed()],
+                    player.attach or [0.0],
+                    player.rolls or [abs(physics.roll())],
+                    task.spec.control_dt, recorder)
+  result.outcomes = dict(episode.outcomes, success=episode.success)
+  return result
 
 
 def check_outputs(cfg: DictConfig) -> None:
   """The video and still options; raises ConfigError."""
-  for key in ('video', 'still'):
-    if cfg[key] is not None and not isinstance(cfg[key], str):
+  for key in ('video', 'still', 'record'):
+    if cfg.get(key) is not None and not isinstance(cfg[key], str):
       raise config_lib.ConfigError(f'{key}={config_lib.show(cfg[key])}: must '
                                    'be a file path')
   for key in ('video_fps', 'video_width', 'video_height'):
@@ -174,6 +185,10 @@ def prepare(cfg: DictConfig):
   """(physics, controller) of a controller ride, after checking its config
   (conf/play.yaml); raises ValueError naming what is wrong."""
   check_outputs(cfg)
+  if cfg.record:
+    raise config_lib.ConfigError(
+        f'record={cfg.record}: records a policy\'s episode (policy=<file> or '
+        'zoo:<task>); a controller ride has no task to record')
   if cfg.rider.kind == 'none':
     raise config_lib.ConfigError('rider=none: bikestunts-play needs a rider: '
                                  'use rider=adult')
@@ -248,8 +263,8 @@ def _play_policy(policy: Override, overrides) -> Tuple[dict, DictConfig]:
   task, physics = cli.check(rollout.build, run_cfg,
                             decorate=bool(cfg.video or cfg.still))
   runs.check_fits(loaded, path, task)
-  return dict(policy=path, **dataclasses.asdict(
-      run_policy(cfg, task, physics, loaded))), cfg
+  summary = dataclasses.asdict(run_policy(cfg, task, physics, loaded))
+  return dict(policy=path, **summary), cfg
 
 
 def _play_controller(overrides) -> Tuple[dict, DictConfig]:
@@ -257,9 +272,11 @@ def _play_controller(overrides) -> Tuple[dict, DictConfig]:
   cfg = cli.compose('play', cli.lines(overrides))
   physics, controller = cli.check(prepare, cfg)
   result = ride_prepared(cfg, physics, controller)
+  summary = dataclasses.asdict(result)
+  del summary['outcomes']  # a controller ride has no task
   return dict(bike=cfg.bike.name, terrain=cfg.terrain.name,
               controller=cfg.controller._target_.rsplit('.', 1)[-1],
-              duration=cfg.duration, **dataclasses.asdict(result)), cfg
+              duration=cfg.duration, **summary), cfg
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
@@ -272,8 +289,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         cli.parse(argv, help_text=cli.usage(__doc__)), ('policy',))
     summary, cfg = (_play_policy(policy[-1], overrides) if policy
                     else _play_controller(overrides))
-  for key in ('video', 'still'):
-    if cfg[key]:
+  for key in ('video', 'still', 'record'):
+    if cfg.get(key):
       summary[key] = os.path.abspath(os.path.expanduser(cfg[key]))
   print(json.dumps(summary))
   return 0
