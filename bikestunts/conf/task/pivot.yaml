@@ -19,6 +19,10 @@ task:
   reward:
     - {term: gated, state: yaw_rate, gate: rear_tire_height, above: 0.01, scale: 1.0}
     - {term: upright}
-  horizon: 300          # control steps of 0.01 s
+  horizon: 600          # control steps of 0.01 s: the turn, 2 s upright after
   initial: {speed: 3.0, speed_noise: 0.2, roll_noise: 0.0, roll_rate_noise: 0.0}
   rider: {seated: false}
+  success:              # >= 150 deg on the front wheel within 3 s, the rear
+    upright_steps: 0    # back down, upright 2 s after (tasks/outcomes.py)
+    at_least: {rear_up_turn_deg: 150.0, after_landing_s: 2.0}
+    at_most: {rear_up_s: 3.0}

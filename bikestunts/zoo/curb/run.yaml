@@ -1,0 +1,191 @@
+bike:
+  name: road
+  wheelbase: 0.989
+  trail: 0.062
+  steer_tilt_deg: 15.8
+  steer_range_deg: 60.0
+  steer_damping: 0.0
+  rear_wheel:
+    radius: 0.332
+    mass: 1.4
+    inertia:
+    - 0.0552
+    - 0.0764
+    tire_width: 0.015
+    tire_shape: cylinder
+  front_wheel:
+    radius: 0.334
+    mass: 1.6
+    inertia:
+    - 0.0553
+    - 0.1062
+    tire_width: 0.015
+    tire_shape: cylinder
+  frame:
+    mass: 3.7
+    com:
+    - 0.381
+    - 0.52
+    inertia:
+    - 0.2511
+    - 0.4368
+    - 0.2493
+    - -0.0518
+  fork:
+    mass: 2.3
+    com:
+    - 0.906
+    - 0.733
+    inertia:
+    - 0.098
+    - 0.0692
+    - 0.0396
+    - 0.0044
+  drive:
+    kind: chain
+    wheel: rear
+    gear_ratio: 2.8235
+    crank_length: 0.1725
+    bottom_bracket:
+    - 0.391
+    - 0.277
+    pedal_offset: 0.09
+    crank_mass: 0.8
+    crank_inertia: 0.0138
+  brake_torque:
+    front: 150.0
+    rear: 120.0
+  seat:
+  - 0.2
+  - 0.966
+  grips:
+  - 0.93
+  - 0.2
+  - 0.93
+  frame_color:
+  - 0.45
+  - 0.78
+  - 0.72
+  - 1.0
+terrain:
+  kind: curb
+  name: curb
+  distance: 5.0
+  height: 0.12
+rider:
+  kind: adult
+  height: 1.75
+  mass: 70.0
+  torque_limits:
+    wrist: 50.0
+    elbow: 150.0
+    scapula: 200.0
+    shoulder: 550.0
+    pelvis: 2000.0
+    hip: 500.0
+    knee: 500.0
+    ankle: 500.0
+  servo_saturation: 0.25
+  damping_ratio: 1.0
+  armature: 0.01
+  seated: true
+task:
+  name: curb
+  states:
+  - time
+  - pitch
+  actions:
+  - rear_accel
+  - torso_sagittal_target
+  reward: []
+  horizon: 900
+  control_dt: 0.01
+  episodes: 4
+  initial:
+    speed: 3.0
+    speed_noise: 0.25
+    roll_noise: 0.02
+    roll_rate_noise: 0.2
+  commands: {}
+  rider:
+    seated: true
+  termination:
+    max_roll: 0.8
+    max_pitch: 1.2
+    ground_contact: true
+  final_reward:
+  - outcome: front_climbed
+  - outcome: curb_climbed
+  - outcome: after_climb_s
+    cap: 3.5
+  - outcome: distance_m
+    offset: 3.5
+    cap: 1.5
+    scale: 0.667
+  phases:
+  - name: approach
+    search: false
+    frozen:
+    - zoo:balance_steer
+    end:
+      signal: feature_distance_m
+      below: 1.2
+  - name: lift
+    frozen:
+    - zoo:balance_steer
+    end:
+      signal: curb_climbed
+      above: 0.5
+      time: 1.6
+  - name: balance
+    search: false
+    frozen:
+    - zoo:balance_steer
+    start:
+      torso:
+      - 0.0
+      - 0.0
+      - 0.0
+      wheel_speed: nominal
+    hold:
+      torso_sagittal_target: 0.0
+    end:
+      time: 3.5
+  success:
+    upright_steps: 0
+    at_least:
+      curb_climbed: 1
+      after_climb_s: 3.0
+policy:
+  family: spline
+  points_per_action: 4
+  horizon: 1.0
+algo:
+  name: cma
+  _target_: bikestunts.framework.search.algorithms.CmaSearch
+  _partial_: true
+  pop_size: 16
+  generations: 40
+  sigma0: 0.4
+  patience: 5
+  bounds: null
+evaluator:
+  _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
+  workers: null
+  failed_value: 0.0
+  start_method: spawn
+  chunks_per_worker: 4
+sim:
+  timestep: 0.002
+  integrator: implicitfast
+  cone: elliptic
+  solver: Newton
+  iterations: 50
+  tolerance: 1.0e-08
+  noslip_iterations: 0
+  impratio: 1.0
+seed: 0
+resume: false
+validation:
+  candidates: 2
+  episodes: 6
