@@ -111,3 +111,41 @@ def test_error_states_without_a_command_are_the_state_itself():
   task.after_step(physics)
   assert task._values['handlebar_error'] == pytest.approx(0.07)
   assert task._abs_commands['handlebar'] == 0.0
+
+
+@pytest.mark.parametrize('task_name,terrain,pitch,up,down', [
+    ('wheelie', 'flat', 0.3, 'front_wheel', 'rear_wheel'),
+    ('endo_balance', 'flat', -0.25, 'rear_wheel', 'front_wheel'),
+    ('endo_balance', 'slope', -0.25, 'rear_wheel', 'front_wheel'),
+])
+def test_a_start_pitch_lifts_one_wheel(task_name, terrain, pitch, up, down):
+  """initial.pitch tilts the cycle about the grounded wheel's axle: that
+  tire stays on the ground, the other rises by wheelbase · sin|pitch|
+  (about), and the pitch state reads the tilt plus the slope."""
+  task, physics = _build(f'task={task_name}', f'terrain={terrain}',
+                         f'+task.initial.pitch={pitch}',
+                         '+task.initial.pitch_noise=0.05')
+  slope = -np.radians(2.5) if terrain == 'slope' else 0.0
+  pitches = []
+  for seed in range(12):
+    task._random = np.random.RandomState(seed)
+    task.initialize_episode(physics)
+    tilt = physics.pitch() - slope
+    pitches.append(tilt)
+    assert abs(physics.tire_height(down)) < 0.002
+    hubs = [physics.named.data.xpos['bike/' + w] for w in
+            ('rear_wheel', 'front_wheel')]
+    wheelbase = np.linalg.norm(hubs[1] - hubs[0])
+    assert physics.tire_height(up) == pytest.approx(
+        wheelbase * np.sin(abs(tilt)), abs=0.03)
+    assert task.observation_vector() is not None
+  pitches = np.array(pitches)
+  assert (abs(pitches - pitch) <= 0.05 + 1e-9).all()
+  assert pitches.max() - pitches.min() > 0.05   # the noise is drawn
+
+
+def test_a_start_pitch_on_the_unicycle_is_refused():
+  with pytest.raises(config_lib.ConfigError,
+                     match=r"task.initial.pitch=0.2 .*bike 'unicycle' has "
+                     'one wheel'):
+    _build('task=unicycle', '+task.initial.pitch=0.2')

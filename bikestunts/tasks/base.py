@@ -36,9 +36,13 @@ _WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC,
 
 @dataclasses.dataclass
 class Initial:
-  """The initial-state distribution D: perturbations of speed and lean.
+  """The initial-state distribution D: perturbations of speed, lean and
+  pitch.
 
-  Each quantity is drawn uniformly from value ± noise.
+  Each quantity is drawn uniformly from value ± noise. `pitch` (rad, > 0
+  nose up) is measured from the ground under the cycle (on flat ground, the
+  `pitch` state): the cycle tilts about the axle of the wheel that stays
+  down, so a wheelie or an endo can start with a wheel already up.
   """
   speed: float = 4.0
   speed_noise: float = 0.5
@@ -46,6 +50,8 @@ class Initial:
   roll_noise: float = 0.03
   roll_rate: float = 0.0
   roll_rate_noise: float = 0.3
+  pitch: float = 0.0
+  pitch_noise: float = 0.0
 
 
 @dataclasses.dataclass
@@ -293,6 +299,12 @@ class BikeTask(base.Task):
     if physics.scene.rider is None:
       raise ValueError(f'task {self.spec.name!r} needs a rider (rider=adult)')
     actions_lib.check_bike(self._all_actions, bike, self.spec.name)
+    init = self.spec.initial
+    if (init.pitch or init.pitch_noise) and bike.is_unicycle:
+      raise config_lib.ConfigError(
+          f'task.initial.pitch={init.pitch:g} (noise {init.pitch_noise:g}): '
+          f'a start pitch tilts about a grounded wheel; bike {bike.name!r} '
+          'has one wheel (use task.initial.pitch=0)')
     available = outcomes_lib.names(physics.scene.arena.features)
     terrain = physics.scene.arena.model.model
     for key in ('at_least', 'at_most'):
@@ -322,7 +334,11 @@ class BikeTask(base.Task):
     speed = init.speed + rng.uniform(-1, 1) * init.speed_noise
     roll = init.roll + rng.uniform(-1, 1) * init.roll_noise
     roll_rate = init.roll_rate + rng.uniform(-1, 1) * init.roll_rate_noise
-    rider_control.start_riding(physics, speed, roll=roll, roll_rate=roll_rate)
+    # Drawn only when asked: other tasks keep their random streams.
+    pitch = init.pitch + (rng.uniform(-1, 1) * init.pitch_noise
+                          if init.pitch_noise else 0.0)
+    rider_control.start_riding(physics, speed, roll=roll, roll_rate=roll_rate,
+                               pitch=pitch)
     if self.control is None or self.control.physics is not physics:
       self._bind(physics)
     self.control.reset()

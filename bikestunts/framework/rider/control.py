@@ -212,9 +212,11 @@ class RiderControl:
 
 
 def start_riding(physics: physics_lib.BikePhysics, speed: float,
-                 roll: float = 0.0, roll_rate: float = 0.0) -> None:
-  """Puts cycle and rider, in the default riding pose, rolling at `speed`."""
-  physics.set_rolling(speed, roll=roll, roll_rate=roll_rate)
+                 roll: float = 0.0, roll_rate: float = 0.0,
+                 pitch: float = 0.0) -> None:
+  """Puts cycle and rider, in the default riding pose, rolling at `speed`
+  (`pitch`: tilted about a grounded wheel's axle, `set_rolling`)."""
+  physics.set_rolling(speed, roll=roll, roll_rate=roll_rate, pitch=pitch)
   rider_lib.set_pose(physics, physics.scene.rider_pose,
                      steer=physics.steer_angle(), crank=physics.crank_angle())
   # set_pose leaves the rider at rest; give it the cycle's velocity.

@@ -286,10 +286,14 @@ class BikePhysics(mjcf.Physics):
 
   # ---- initial states --------------------------------------------------------
   def set_rolling(self, speed: float, roll: float = 0.0,
-                  roll_rate: float = 0.0, steer: float = 0.0) -> None:
+                  roll_rate: float = 0.0, steer: float = 0.0,
+                  pitch: float = 0.0) -> None:
     """Puts the cycle at its start pose rolling straight at `speed`.
 
-    The wheels spin at speed / radius (rolling without slip).
+    The wheels spin at speed / radius (rolling without slip). A `pitch`
+    (rad, > 0 nose up) tilts the cycle about the axle of the wheel that
+    stays down (the rear for a wheelie, the front for an endo), so that its
+    tire stays on the ground; the other tire is then up.
     """
     root_qpos = self.root_qpos()
     adr = self.model.jnt_qposadr[self.root_joint_id()]
@@ -304,9 +308,9 @@ class BikePhysics(mjcf.Physics):
     self.data.qvel[:] = 0.0
     # Pitch from the quaternion just written (xmat is stale until forward).
     w, x, y, z = root_qpos[3:7]
-    pitch = math.asin(np.clip(2 * (x * z - w * y), -1.0, 1.0))
+    slope = math.asin(np.clip(2 * (x * z - w * y), -1.0, 1.0))
     vel = self.root_qvel()
-    vel[:3] = [speed * math.cos(pitch), 0.0, speed * math.sin(pitch)]
+    vel[:3] = [speed * math.cos(slope), 0.0, speed * math.sin(slope)]
     vel[3] = roll_rate
     for wheel in ('rear_wheel', 'front_wheel'):
       if self.has_joint(wheel):
@@ -316,4 +320,25 @@ class BikePhysics(mjcf.Physics):
     if self.has_joint('crank'):
       self.named.data.qvel[P + 'crank'] = (
           self.named.data.qvel[P + self.driven_wheel()] / self.gear_ratio())
+    self.forward()
+    if pitch:
+      self._tilt(pitch)
+
+  def _tilt(self, pitch: float) -> None:
+    """Rotates the cycle by `pitch` about the world's lateral axis through
+    the axle of the wheel that stays down."""
+    if not self.has_joint('front_wheel'):
+      raise ValueError('a start pitch needs two wheels (the unicycle pitches '
+                       'about its hub)')
+    # About the axle: the tire stays on the ground as it turns about it.
+    tire = self._ix['tire']['rear_wheel' if pitch > 0 else 'front_wheel']
+    pivot = self.data.ptr.geom_xpos[tire].copy()
+    root = self.root_qpos()
+    turn = np.array([math.cos(-pitch / 2), 0.0, math.sin(-pitch / 2), 0.0])
+    rot = np.empty(9)
+    mujoco.mju_quat2Mat(rot, turn)
+    root[:3] = pivot + rot.reshape(3, 3) @ (root[:3] - pivot)
+    out = np.empty(4)
+    mujoco.mju_mulQuat(out, turn, np.array(root[3:7]))
+    root[3:7] = out
     self.forward()
