@@ -5,7 +5,6 @@ hub positions, yaw) fed to `Outcomes.add`, as `after_step` does with the
 measured ones; the expected outcomes are counted by hand.
 """
 
-import dataclasses
 
 import numpy as np
 import pytest

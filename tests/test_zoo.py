@@ -54,3 +54,29 @@ def test_eval_scores_a_zoo_policy_by_name(capsys):
   line = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
   assert line['task'] == 'balance_steer' and line['episodes'] == 2
   assert line['policy'] == runs.zoo_path('balance_steer')
+
+
+STUNTS = ('curb', 'endo_lift')   # zoo entries trained by CMA in minutes
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('name', STUNTS)
+def test_retraining_with_the_zoo_command_reproduces_the_policy(name, tmp_path):
+  """The COMMAND in the zoo, run from another folder (hydra.run.dir only
+  moves the outputs), trains the very policy the zoo ships: same seed, same
+  result (about 1.5 and 2 min on 2 cores)."""
+  import shlex  # pylint: disable=import-outside-toplevel
+  import subprocess  # pylint: disable=import-outside-toplevel
+  import sys  # pylint: disable=import-outside-toplevel
+  folder = os.path.dirname(runs.zoo_path(name))
+  command = shlex.split(open(os.path.join(folder, 'COMMAND')).read())
+  binary = os.path.join(os.path.dirname(sys.executable), command[0])
+  subprocess.run([binary, *command[1:], f'hydra.run.dir={tmp_path}/run'],
+                 cwd=tmp_path, capture_output=True, text=True, check=True)
+  with open(os.path.join(folder, 'best.policy'), 'rb') as f:
+    shipped = f.read()
+  with open(tmp_path / 'run' / 'best.policy', 'rb') as f:
+    assert f.read() == shipped
+  result = json.load(open(tmp_path / 'run' / 'result.json'))
+  zoo_result = json.load(open(os.path.join(folder, 'result.json')))
+  assert result['best_value'] == zoo_result['best_value']

@@ -1,0 +1,85 @@
+"""Regenerates the stills of docs/stunts.md from the zoo policies.
+
+    MUJOCO_GL=egl .venv/bin/python tools/stunt_stills.py [task ...] [--seed N]
+
+For each zoo task (default: every one with phases), runs one fresh episode
+(seed `--seed`, drawn as bikestunts-eval draws its first episode) through
+`rollout.run_episode`, renders the follow camera every control step of
+the stunt's window and writes `docs/stunts/<task>.png`: a strip of six
+frames: 0.2 s before the searched phase, four across it, 1 s after it,
+each labelled with its time and phase. Prints each episode's outcomes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from bikestunts.framework.apps import evaluate
+from bikestunts.framework.apps import runs
+from bikestunts.framework.sim import render
+from bikestunts.tasks import rollout
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FRAMES, WIDTH, HEIGHT = 6, 320, 240
+
+
+def _label(image: np.ndarray, text: str) -> np.ndarray:
+  """Draws `text` in the image's top-left corner (PIL, from imageio)."""
+  from PIL import Image, ImageDraw  # pylint: disable=import-outside-toplevel
+  img = Image.fromarray(image)
+  draw = ImageDraw.Draw(img)
+  draw.rectangle([0, 0, 8 + 7 * len(text), 16], fill=(0, 0, 0))
+  draw.text((4, 3), text, fill=(255, 255, 255))
+  return np.asarray(img)
+
+
+def strip(task_name: str, seed: int) -> dict:
+  """Writes docs/stunts/<task>.png; returns the episode's outcomes."""
+  import imageio  # pylint: disable=import-outside-toplevel
+  path, policy = runs.load_policy(f'zoo:{task_name}')
+  cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
+  task, physics = rollout.build(cfg, decorate=True)
+  episode_seed = rollout.episode_seeds(seed ^ evaluate.EVAL_SALT, 1)[0]
+  frames = []   # (time, phase name, image)
+  names = [p.name for p in task.spec.phases]
+
+  def grab(t, p):
+    frames.append((t.context.time, names[t.step_phase],
+                   render.frame(p, WIDTH, HEIGHT)))
+  episode = rollout.run_episode(task, physics, policy, episode_seed,
+                                recorder=grab)
+  searched = [k for k, p in enumerate(task.spec.phases) if p.search]
+  in_search = [t for t, n, _ in frames if names.index(n) in searched]
+  times = ([in_search[0] - 0.2]
+           + list(np.linspace(in_search[0], in_search[-1], FRAMES - 2))
+           + [min(in_search[-1] + 1.0, frames[-1][0])])
+  chosen = [min(frames, key=lambda f, t=t: abs(f[0] - t)) for t in times]
+  images = [_label(img, f't={t:.2f}s {n}') for t, n, img in chosen]
+  out = os.path.join(ROOT, 'docs', 'stunts', f'{task_name}.png')
+  imageio.imwrite(out, np.concatenate(images, axis=1))
+  return dict(task=task_name, png=os.path.relpath(out, ROOT),
+              success=episode.success, **episode.outcomes)
+
+
+def main(argv=None) -> int:
+  parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+  parser.add_argument('tasks', nargs='*')
+  parser.add_argument('--seed', type=int, default=0)
+  args = parser.parse_args(argv)
+  tasks = args.tasks or [
+      n for n in runs.zoo_names()
+      if OmegaConf.load(os.path.join(os.path.dirname(runs.zoo_path(n)),
+                                     'run.yaml')).task.get('phases')]
+  for name in tasks:
+    print(json.dumps(strip(name, args.seed), default=float))
+  return 0
+
+
+if __name__ == '__main__':
+  sys.exit(main())
