@@ -2,7 +2,8 @@
 
 A task config (conf/task/*.yaml, `task:` node) picks states and actions by
 name (Tables 1 and 2), composes reward terms (eq. 5), and describes the
-initial-state distribution D, the user commands, termination and success.
+initial-state distribution D, the user commands, termination and success
+(in the stunt outcomes, `outcomes`); a stunt may chain phases (`phases`).
 `control.Environment` runs it, and so does the search's fast loop
 (`bikestunts.tasks.rollout`): the same methods, one place for each piece
 of task logic.
@@ -408,7 +409,12 @@ class BikeTask(base.Task):
                               name='normalized_actions')
 
   def before_step(self, action, physics: physics_lib.BikePhysics) -> None:
-    """Maps normalized actions onto the rider's targets and servos."""
+    """Maps normalized actions onto the rider's targets and servos.
+
+    With phases, `action` (the task's `actions`, from the searched policy)
+    applies only in a `search` phase; the phase's frozen policies and holds
+    drive their own actions, and undriven targets stay where they were.
+    """
     action = np.asarray(action, float).tolist()  # Python floats: faster
     self.step_phase = self.phase  # the phase this step runs in
     if not self._phases:
