@@ -76,6 +76,7 @@ def _fails(capsys, main, argv, *expected):
                                  'task.control_dt=0.014']),
     (['sim.timestep=0.003'], ['sim.timestep=0.003', 'whole number']),
     (['seed=1.5'], ['seed=1.5', 'integer']),
+    (['seed=-1'], ['bikestunts-train: seed=-1', 'integer >= 0']),
     (['seed=abc'], ["seed='abc'", 'integer']),
     # combinations, parse errors, sweeps
     (['algo=cma', 'policy=neat'], ['use policy= one of']),
@@ -139,6 +140,7 @@ def test_eval_good_input(capsys, run):
     (['workers=0'], ['workers=0', 'integer >= 1']),
     (['workers=2', 'evaluator=serial'], ['workers=2', 'evaluator=process']),
     (['seed=1.5'], ['seed=1.5', 'integer']),
+    (['seed=-1'], ['bikestunts-eval: seed=-1', 'integer >= 0']),
     (['task.horizn=5'], ['unknown key task.horizn', 'horizon']),
     (['task.horizon=0'], ['task.horizon=0', 'integer >= 1']),
     (['task.states=[alpha]'], ["unknown state(s) ['alpha']"]),
@@ -235,3 +237,18 @@ def test_eval_console_script_bad_input(tmp_path):
       capture_output=True, text=True, check=False)
   assert proc.returncode == 2 and 'Traceback' not in proc.stderr
   assert proc.stderr.strip().endswith('x.policy: no such file')
+
+
+def test_eval_reads_sys_argv_and_prints_its_usage(capsys, run, monkeypatch):
+  """With no argv, main reads sys.argv[1:]; --help prints the usage of
+  conf/eval.yaml's options."""
+  monkeypatch.setattr('sys.argv', ['bikestunts-eval',
+                                   f'policy={run}/best.policy', 'episodes=1',
+                                   'workers=1'])
+  assert evaluate.main() == 0
+  assert '"episodes": 1' in capsys.readouterr().out
+  with pytest.raises(SystemExit) as exit_info:
+    evaluate.main(['--help'])
+  assert exit_info.value.code == 0
+  out = capsys.readouterr().out
+  assert 'bikestunts-eval policy=' in out and 'episodes: 100' in out

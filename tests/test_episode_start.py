@@ -102,10 +102,16 @@ def test_reward_counts_once_per_step():
 def test_error_states_without_a_command_are_the_state_itself():
   """With no command given, the desired value is 0: handlebar_error equals
   the handlebar angle, and tracking sees a zero command."""
-  task, physics = _build('task.commands={}',
-                         '+task.success.tracking={handlebar: 0.75}')
+  # (An override `task.commands={}` would merge into balance_steer's
+  # schedule and keep it: replace the node in the composed config.)
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = OmegaConf.to_container(compose('train'), resolve=True)
+  cfg['task']['commands'] = {}
+  task, physics = rollout.build(cfg)
   task._random = np.random.RandomState(0)
   task.initialize_episode(physics)
+  assert task.context.desired == {}
   physics.named.data.qpos['bike/steer'] = 0.07
   physics.forward()
   task.after_step(physics)
