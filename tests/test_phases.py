@@ -7,6 +7,7 @@ from omegaconf import OmegaConf
 
 from bikestunts import policies
 from bikestunts.framework.config import ConfigError
+from bikestunts.policies import zoo as zoo_lib
 from bikestunts.tasks import rollout
 from bikestunts.tasks import trajectory
 
@@ -150,8 +151,7 @@ def test_frozen_policy_is_the_zoo_file():
   assert [s.name for s in frozen.states] == ['handlebar', 'handlebar_error',
                                              'roll', 'roll_rate']
   assert frozen.actions == ('steer_rate',)
-  zoo = policies.load(rollout.build.__globals__['task_lib'].phases_lib
-                      .zoo.path('balance_steer'))
+  zoo = policies.load(zoo_lib.path('balance_steer'))
   obs = np.array([0.1, -0.2, 0.3, 0.05])
   assert frozen.policy.act(0.0, obs) == pytest.approx(zoo.act(0.0, obs))
 
