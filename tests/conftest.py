@@ -10,7 +10,7 @@ UNIT = {'test_states.py', 'test_actions.py', 'test_termination.py',
         'test_rewards.py', 'test_success.py', 'test_tasks.py',
         'test_control_step.py', 'test_evaluate.py', 'test_environment.py',
         'test_schedules.py', 'test_episode_start.py', 'test_outcomes.py',
-        'test_phases.py', 'test_task_config.py'}
+        'test_phases.py', 'test_task_config.py', 'test_record.py'}
 # Files with only some tests in the tier: those whose names start so.
 UNIT_TESTS = {'test_cli.py': ('test_eval_good_input', 'test_eval_bad_input',
                              'test_eval_reads_sys_argv',

@@ -44,7 +44,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence
+from typing import Any, List, Mapping, Optional, Sequence
 
 import numpy as np
 import yaml
@@ -217,12 +217,3 @@ def apply_start(spec: PhaseSpec, targets: actions_lib.Targets,
       targets.wheel_speed = nominal_speed
     else:
       setattr(targets, key, value)
-
-
-def drives(spec: PhaseSpec, searched: Sequence[str]) -> Dict[str, str]:
-  """Action name -> its source in this phase (for docs and tests)."""
-  out = {n: 'search' for n in searched} if spec.search else {}
-  for source in spec.frozen:
-    out.update(dict.fromkeys(load_frozen(source).actions, source))
-  out.update(dict.fromkeys(spec.hold, 'hold'))
-  return out
