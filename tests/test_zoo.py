@@ -14,7 +14,8 @@ from bikestunts.framework.search import evaluators
 
 # A few fresh episodes per zoo task (the eval seed is not the training's),
 # and the share of them that must succeed.
-CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0)}
+CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
+          'pivot_balance': (4, 0.75)}
 
 
 def test_every_zoo_entry_is_checked_and_complete():
