@@ -190,3 +190,26 @@ def test_an_action_driven_twice_fails():
                      "both the searched policy and frozen "
                      "'zoo:balance_steer'"):
     rollout.build(cfg)
+
+
+def test_final_reward_is_paid_on_a_fall_and_at_the_horizon():
+  """The final terms are paid on the episode's last step, whichever ends
+  it: a fall, the last phase, or the horizon of a task without phases."""
+  cfg = _cfg('endo_lift')
+  cfg['task']['phases'] = []          # no phases: the horizon ends it
+  cfg['task']['horizon'] = 30
+  task, physics = rollout.build(cfg)
+  episode = rollout.run_episode(task, physics, Clock(3, -1.0), 0)
+  assert episode.steps == 30 and not episode.fallen
+  assert episode.reward_terms['final/phases_completed'] == 0.0
+  assert episode.reward_terms['final/max_rear_height_m'] == pytest.approx(
+      5 * min(episode.outcomes['max_rear_height_m'], 0.3))
+  assert episode.ret == pytest.approx(sum(episode.reward_terms.values()))
+  # A full brake and the pelvis thrown forward: over the bars.
+  cfg = _cfg('endo_lift')
+  task, physics = rollout.build(cfg)
+  episode = rollout.run_episode(task, physics, Clock(3, 1.0), 0)
+  assert episode.fallen
+  assert episode.outcomes['phases_completed'] == 1.0
+  assert episode.reward_terms['final/phases_completed'] == 1.0
+  assert episode.ret == pytest.approx(sum(episode.reward_terms.values()))

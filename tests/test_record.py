@@ -73,3 +73,45 @@ def test_record_must_be_a_path(capsys):
     evaluate.main(['policy=zoo:curb', 'episodes=1', 'record=3'])
   assert exit_info.value.code == 2
   assert 'record=3: must be a file path' in capsys.readouterr().err
+
+
+def test_every_column_has_its_type_and_values(tmp_path, capsys):
+  """Dtypes as documented; both tires' heights finite and near the ground
+  while they touch it; the front tire mostly down on the curb ride."""
+  out = tmp_path / 'curb.npz'
+  assert play.main(['policy=zoo:curb', f'record={out}', 'seed=1']) == 0
+  capsys.readouterr()
+  d = np.load(out)
+  kinds = {k: d[k].dtype.kind for k in trajectory.KEYS}
+  assert kinds == {'episode': 'i', 'time': 'f', 'cycle_qpos': 'f',
+                   'front_tire_height': 'f', 'rear_tire_height': 'f',
+                   'front_contact': 'b', 'rear_contact': 'b', 'actions': 'f',
+                   'phase': 'i'}
+  for wheel in ('front', 'rear'):
+    height, touch = d[f'{wheel}_tire_height'], d[f'{wheel}_contact']
+    assert np.isfinite(height).all()
+    assert touch.mean() > 0.8, wheel
+    assert (abs(height[touch]) < 0.02).all(), wheel
+    assert (height[~touch] > -0.005).all(), wheel
+  assert d['front_tire_height'].max() > 0.1      # lifted onto the curb
+  assert np.unique(d['phase']).tolist() == [0, 1, 2]
+
+
+def test_a_unicycle_records_no_front_tire():
+  from hydra import compose, initialize_config_module  # pylint: disable=import-outside-toplevel
+  from omegaconf import OmegaConf  # pylint: disable=import-outside-toplevel
+  from bikestunts.policies import LinearPolicy  # pylint: disable=import-outside-toplevel
+  from bikestunts.tasks import rollout  # pylint: disable=import-outside-toplevel
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=['task=unicycle', 'task.horizon=20'])
+  task, physics = rollout.build(OmegaConf.to_container(cfg, resolve=True))
+  rows = trajectory.Recorder(episode=3)
+  policy = LinearPolicy(len(task.spec.states), len(task.spec.actions))
+  episode = rollout.run_episode(task, physics, policy, 0, recorder=rows)
+  d = rows.arrays()
+  assert len(d['time']) == episode.steps
+  assert (d['episode'] == 3).all()
+  assert np.isnan(d['front_tire_height']).all()
+  assert not d['front_contact'].any() and d['rear_contact'].all()
+  assert d['cycle_qpos'].shape == (episode.steps, 7)
