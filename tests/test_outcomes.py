@@ -6,6 +6,8 @@ measured ones; the expected outcomes are counted by hand.
 """
 
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hydra import compose, initialize_config_module
@@ -155,6 +157,17 @@ def test_stairs_count_the_drops_the_rear_hub_passed():
   v = run(task, [sample()] + [sample(xf=7.2, xr=6.7)] * 3)
   assert v['steps_descended'] == 3.0
   assert v['feature_distance_m'] == pytest.approx(5.0 - 7.2)
+
+
+def test_time_to_the_feature_is_distance_over_speed():
+  task, physics = _build('bunny_hop')
+  task.initialize_episode(physics)
+  x = task.outcomes.features['obstacle']['x']
+  traj = [sample(xf=x - 3.0, xr=x - 4.0)]
+  traj += [dataclasses.replace(sample(xf=x - 1.6, xr=x - 2.6), speed=4.0)]
+  assert run(task, traj)['feature_time_s'] == pytest.approx(0.4)
+  traj[-1] = dataclasses.replace(traj[-1], speed=0.0)   # at least 0.1 m/s
+  assert run(task, traj)['feature_time_s'] == pytest.approx(16.0)
 
 
 # ---- each stunt's success rule on both sides of each criterion -------------

@@ -23,6 +23,7 @@ tire (`BikePhysics.tire_height`); a tire is *up* at 2 cm or more.
 | obstacle_touched | anything of the cycle or rider touched the obstacle (0 or 1; obstacle terrain) |
 | obstacle_passed | both hubs beyond the obstacle (0 or 1) |
 | feature_distance_m | front hub's distance to the curb face, obstacle centre or first drop (along x; negative once past), m |
+| feature_time_s | feature_distance_m over the forward speed (at least 0.1 m/s): when the front hub gets there at this speed, s |
 | steps_descended | drops of the stairs that both hubs have passed upright |
 """
 
@@ -44,11 +45,11 @@ COMMON = ('upright_s', 'front_up_s', 'rear_up_s', 'both_up_s',
           'max_front_height_m', 'max_rear_height_m', 'max_clearance_m',
           'heading_change_deg', 'rear_up_turn_deg', 'distance_m',
           'after_landing_s', 'phases_completed')
+_AHEAD = ('feature_distance_m', 'feature_time_s')
 BY_FEATURE = {
-    'curb': ('front_climbed', 'curb_climbed', 'after_climb_s',
-             'feature_distance_m'),
-    'obstacle': ('obstacle_touched', 'obstacle_passed', 'feature_distance_m'),
-    'steps': ('steps_descended', 'feature_distance_m'),
+    'curb': ('front_climbed', 'curb_climbed', 'after_climb_s', *_AHEAD),
+    'obstacle': ('obstacle_touched', 'obstacle_passed', *_AHEAD),
+    'steps': ('steps_descended', *_AHEAD),
 }
 ALL = COMMON + tuple(dict.fromkeys(n for v in BY_FEATURE.values() for n in v))
 
@@ -83,6 +84,7 @@ class Sample:
   yaw: float
   xy: Any
   touched_obstacle: bool = False
+  speed: float = 0.0
 
 
 class Outcomes:
@@ -141,7 +143,7 @@ class Outcomes:
         bottom_z=({w: float(physics.tire_bottom(w)[2]) for w in self._wheels}
                   if need_bottom else {}),
         yaw=physics.yaw(), xy=physics.frame_position()[:2],
-        touched_obstacle=touched)
+        touched_obstacle=touched, speed=physics.forward_speed())
 
   def update(self, physics, time: float, upright: bool) -> None:
     """Adds one control step; `upright` is False on the step of a fall."""
@@ -217,6 +219,7 @@ class Outcomes:
     x0 = steps['edges'][0] if steps else (curb or obstacle or {}).get('x')
     if x0 is not None:
       v['feature_distance_m'] = x0 - m.hub_x[front]
+      v['feature_time_s'] = v['feature_distance_m'] / max(m.speed, 0.1)
 
   def signals(self) -> Dict[str, float]:
     """The current values (for phase ends and final rewards)."""
