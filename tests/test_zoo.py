@@ -15,7 +15,7 @@ from bikestunts.framework.search import evaluators
 # A few fresh episodes per zoo task (the eval seed is not the training's),
 # and the share of them that must succeed.
 CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
-          'pivot_balance': (4, 0.75)}
+          'pivot_balance': (4, 0.75), 'bunny_hop': (6, 0.5)}
 
 
 def test_every_zoo_entry_is_checked_and_complete():
@@ -57,7 +57,7 @@ def test_eval_scores_a_zoo_policy_by_name(capsys):
   assert line['policy'] == runs.zoo_path('balance_steer')
 
 
-STUNTS = ('curb', 'endo_lift')   # zoo entries trained by CMA in minutes
+STUNTS = ('curb', 'endo_lift', 'bunny_hop')   # trained by CMA in minutes
 
 
 @pytest.mark.slow
