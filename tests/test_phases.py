@@ -213,3 +213,74 @@ def test_final_reward_is_paid_on_a_fall_and_at_the_horizon():
   assert episode.outcomes['phases_completed'] == 1.0
   assert episode.reward_terms['final/phases_completed'] == 1.0
   assert episode.ret == pytest.approx(sum(episode.reward_terms.values()))
+
+
+def test_start_settings_by_hand():
+  """Each start key sets its target (`nominal`: the task's initial speed);
+  `chain` engages or releases the chain."""
+  from bikestunts.tasks import actions as actions_lib  # pylint: disable=import-outside-toplevel
+  from bikestunts.tasks import phases as phases_lib  # pylint: disable=import-outside-toplevel
+
+  class Chain:
+    engaged = None
+
+    def set_chain(self, engaged):
+      self.engaged = engaged
+  spec = phases_lib.PhaseSpec(name='p', start={
+      'chain': 0, 'pelvis': [0.1, -0.05, 0.02], 'torso': [0.3, 0.0, -0.1],
+      'wheel_speed': 'nominal', 'seated': False, 'front_brake': 12.0,
+      'handlebar': 0.2})
+  targets, physics = actions_lib.Targets(wheel_speed=1.0, seated=True), Chain()
+  phases_lib.apply_start(spec, targets, 3.5, physics)
+  assert physics.engaged is False
+  assert targets.pelvis.tolist() == [0.1, -0.05, 0.02]
+  assert targets.torso.tolist() == [0.3, 0.0, -0.1]
+  assert targets.wheel_speed == 3.5 and targets.seated is False
+  assert targets.front_brake == 12.0 and targets.handlebar == 0.2
+  spec = phases_lib.PhaseSpec(name='p', start={'chain': True,
+                                               'wheel_speed': 2.0})
+  phases_lib.apply_start(spec, targets, 3.5, physics)
+  assert physics.engaged is True and targets.wheel_speed == 2.0
+
+
+def test_phase_ends_by_hand():
+  from bikestunts.tasks import phases as phases_lib  # pylint: disable=import-outside-toplevel
+  timed = phases_lib.PhaseSpec(name='p', end={'time': 0.5})
+  assert not phases_lib.ended(timed, 0.49, {})
+  assert phases_lib.ended(timed, 0.5, {})
+  above = phases_lib.PhaseSpec(name='p', end={'signal': 'x', 'above': 1.0})
+  assert not phases_lib.ended(above, 9.0, {'x': 1.0})   # strictly above
+  assert phases_lib.ended(above, 0.0, {'x': 1.001})
+  below = phases_lib.PhaseSpec(name='p', end={'signal': 'x', 'below': 1.0,
+                                              'time': 2.0})
+  assert not phases_lib.ended(below, 0.0, {'x': 1.0})   # strictly below
+  assert phases_lib.ended(below, 0.0, {'x': 0.999})
+  assert phases_lib.ended(below, 2.0, {'x': 5.0})        # whichever first
+  assert not phases_lib.ended(phases_lib.PhaseSpec(name='p'), 99.0, {})
+
+
+def test_a_frozen_policy_sees_its_normalized_states_and_the_phase_clock():
+  from bikestunts.tasks import phases as phases_lib  # pylint: disable=import-outside-toplevel
+  from bikestunts.tasks import states as states_lib  # pylint: disable=import-outside-toplevel
+
+  class Echo:
+    def act(self, t, obs):
+      return np.concatenate([[t], obs])
+  states = tuple(states_lib.lookup(['roll', 'handlebar']))
+  frozen = phases_lib.Frozen('x', Echo(), states, ('steer_rate',))
+  out = frozen.act(0.25, {'roll': 0.05, 'handlebar': 0.1, 'pitch': 9.0})
+  assert out.tolist() == pytest.approx([0.25, 0.05 / 0.1, 0.1 / 0.2])
+
+
+def test_phases_completed_counts_as_each_phase_ends():
+  task, physics = rollout.build(_cfg('endo_lift'))
+  seen = []
+  rollout.run_episode(task, physics, Clock(3, 0.0), 1, recorder=lambda t, p:
+                      seen.append((t.step_phase, t.phase,
+                                   t.outcomes.values['phases_completed'])))
+  for step_phase, phase, completed in seen:
+    # After a step, the phases before the current one have completed (the
+    # last one also when it ended the episode).
+    assert completed in (phase, phase + 1.0)
+    assert completed >= step_phase
+  assert seen[49][2] == 1.0 and seen[48][2] == 0.0   # the approach: 0.5 s
