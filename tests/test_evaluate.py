@@ -124,7 +124,8 @@ def test_one_episode_and_all_failed_episodes():
 
 
 def test_criteria_by_hand():
-  """passed/<criterion> on constructed episodes, both sides of each."""
+  """passed/<criterion> on constructed episodes, both sides of each: the
+  task's criteria(), which succeeded() and eval's passed/ both use."""
   from hydra import compose, initialize_config_module  # pylint: disable=import-outside-toplevel
   from bikestunts.tasks import rollout  # pylint: disable=import-outside-toplevel
   with initialize_config_module(config_module='bikestunts.conf',
@@ -132,28 +133,32 @@ def test_criteria_by_hand():
     cfg = OmegaConf.to_container(compose('train', overrides=[
         'task=endo_lift', 'algo=cma', 'policy=spline',
         'task.success.upright_steps=100']), resolve=True)
-  task, _ = rollout.build(cfg)
+  task, physics = rollout.build(cfg)
+  task.initialize_episode(physics)
 
   def episode(upright_s, fallen=False, diverged=False, **outcomes):
     values = dict(max_rear_height_m=0.25, phases_completed=2.0,
                   max_front_height_m=0.01)
     values.update(outcomes)
-    return rollout.Episode(ret=0.0, steps=300, fallen=fallen,
-                           diverged=diverged, success=False, mean_abs={},
-                           upright_s=upright_s, outcomes=values)
-  good = evaluate.criteria(task, episode(1.0, fallen=True))
+    task.outcomes.values.update(values)
+    task.steps = round(upright_s / task.spec.control_dt) + fallen
+    task.fallen, task.diverged, task.done = fallen, diverged, False
+    return task.criteria()
+  good = episode(1.0, fallen=True)
   assert good == {'upright': True, 'max_rear_height_m>=0.2': True,
                   'phases_completed>=2': True,
                   'max_front_height_m<=0.05': True}
-  assert not evaluate.criteria(task, episode(0.99, fallen=True))['upright']
-  assert not evaluate.criteria(task, episode(2.5, diverged=True))['upright']
-  bad = evaluate.criteria(task, episode(2.5, max_rear_height_m=0.19,
-                                        phases_completed=1.0,
-                                        max_front_height_m=0.06))
+  assert task.succeeded()
+  assert not episode(0.99, fallen=True)['upright']
+  assert not episode(2.5, diverged=True)['upright']
+  assert not task.succeeded()
+  bad = episode(2.5, max_rear_height_m=0.19, phases_completed=1.0,
+                max_front_height_m=0.06)
   assert bad == {'upright': True, 'max_rear_height_m>=0.2': False,
                  'phases_completed>=2': False,
                  'max_front_height_m<=0.05': False}
   # Without upright_steps the whole episode must stay up.
   task.spec.success.upright_steps = None
-  assert not evaluate.criteria(task, episode(2.5, fallen=True))['upright']
-  assert evaluate.criteria(task, episode(2.5))['upright']
+  assert not episode(2.5, fallen=True)['upright']
+  assert episode(3.0)['upright']       # to the horizon (300 steps)
+  assert not episode(2.5)['upright']   # neither the horizon nor the end

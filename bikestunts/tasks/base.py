@@ -268,19 +268,20 @@ class BikeTask(base.Task):
                          for n, v in dict(p.hold).items()]
                         for p in self._phases]
     # Step-reward terms: the task's, and each phase's own (labelled
-    # '<phase>/<label>'); _phase_terms[i] indexes the terms of phase i.
+    # '<phase>/<label>'); _phase_terms[i] is (indices into _terms, terms) of
+    # phase i (one entry, the task's terms, without phases).
     self._terms = rewards_lib.parse(spec.reward, spec.name)
-    shared = list(range(len(self._terms)))
-    self._phase_terms = []
+    shared = (list(range(len(self._terms))), list(self._terms))
+    self._phase_terms = [shared] if not self._phases else []
     for p in self._phases:
       if p.reward is None:
         self._phase_terms.append(shared)
         continue
-      own = rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')
+      own = [dataclasses.replace(t, label=f'{p.name}/{t.label}') for t in
+             rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')]
       start = len(self._terms)
-      self._terms += [dataclasses.replace(t, label=f'{p.name}/{t.label}')
-                      for t in own]
-      self._phase_terms.append(list(range(start, len(self._terms))))
+      self._terms += own
+      self._phase_terms.append((list(range(start, len(self._terms))), own))
     self._final = list(spec.final_reward)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += phases_lib.states_of(self._phases)
@@ -517,9 +518,7 @@ class BikeTask(base.Task):
       self._scored_step = self.steps
       reward = 0.0
       if not self.fallen:
-        index = (self._phase_terms[self.phase] if self._phases
-                 else range(len(self._terms)))
-        terms = [self._terms[k] for k in index] if self._phases else self._terms
+        index, terms = self._phase_terms[self.phase]
         rewards = rewards_lib.term_values(terms, self._values,
                                           self.spec.control_dt)
         for k, r in zip(index, rewards):
@@ -564,8 +563,10 @@ class BikeTask(base.Task):
     return [a.name for a in self._all_actions]
 
   def mean_abs(self) -> Dict[str, float]:
-    """Episode mean of |state| for the success criteria' states."""
-    return {k: v / max(self.steps, 1) for k, v in self._abs_sums.items()}
+    """Episode mean of |state| for the success criteria' states (0 for
+    an episode that diverged before its first measurement)."""
+    return {k: self._abs_sums[k] / max(self.steps, 1)
+            for k in self._abs_states}
 
   def tracking_ratios(self) -> Dict[str, float]:
     """Per tracked command: mean |error| / mean |command| (0 if the command
@@ -578,19 +579,29 @@ class BikeTask(base.Task):
       out[name] = error / command if command > 0 else 0.0
     return out
 
-  def succeeded(self) -> bool:
-    """Whether the finished episode meets the task's success criteria."""
+  def criteria(self) -> Dict[str, bool]:
+    """Whether the finished episode meets each success criterion, by a
+    readable name ('upright', 'max_rear_height_m>=0.2', ...)."""
     rule = self.spec.success
-    if self.diverged:
-      return False
     if rule.upright_steps is None:
-      if self.fallen or not (self.done or self.steps >= self.spec.horizon):
-        return False
-    elif self.steps - self.fallen < rule.upright_steps:
-      return False
-    means, ratios = self.mean_abs(), self.tracking_ratios()
-    out = self.outcomes.values
-    return (all(means[k] <= v for k, v in rule.max_mean_abs.items())
-            and all(ratios[k] <= v for k, v in rule.tracking.items())
-            and all(out[k] >= v for k, v in rule.at_least.items())
-            and all(out[k] <= v for k, v in rule.at_most.items()))
+      upright = not self.fallen and (self.done
+                                     or self.steps >= self.spec.horizon)
+    else:
+      upright = self.steps - self.fallen >= rule.upright_steps
+    out = {'upright': upright and not self.diverged}
+    values = self.outcomes.values
+    for k, v in rule.at_least.items():
+      out[f'{k}>={v:g}'] = values[k] >= v
+    for k, v in rule.at_most.items():
+      out[f'{k}<={v:g}'] = values[k] <= v
+    means = self.mean_abs()
+    for k, v in rule.max_mean_abs.items():
+      out[f'mean_abs_{k}<={v:g}'] = means[k] <= v
+    ratios = self.tracking_ratios()
+    for k, v in rule.tracking.items():
+      out[f'tracking_{k}<={v:g}'] = ratios[k] <= v
+    return out
+
+  def succeeded(self) -> bool:
+    """Whether the finished episode meets all the task's success criteria."""
+    return all(self.criteria().values())

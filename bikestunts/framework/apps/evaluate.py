@@ -65,31 +65,11 @@ class EpisodeOutcome:
     e = rollout.run_episode(task, physics, self.policy, seed, recorder=rows)
     info = dict(success=e.success, fallen=e.fallen, diverged=e.diverged,
                 upright_s=e.upright_s, outcomes=e.outcomes,
-                passed=criteria(task, e),
+                passed=task.criteria(),  # of the episode just run
                 **{f'mean_abs_{k}': v for k, v in e.mean_abs.items()})
     if rows is not None:
       info['trajectory'] = rows.arrays()
     return e.ret, info
-
-
-def criteria(task, episode: rollout.Episode) -> Dict[str, bool]:
-  """Whether the episode met each of the task's success criteria, by a
-  readable name ('max_rear_height_m>=0.2', 'upright', ...)."""
-  rule = task.spec.success
-  out = {'upright': (not episode.fallen and not episode.diverged
-                     if rule.upright_steps is None else
-                     episode.upright_s >= rule.upright_steps
-                     * task.spec.control_dt - 1e-9 and not episode.diverged)}
-  for k, v in rule.at_least.items():
-    out[f'{k}>={v:g}'] = episode.outcomes[k] >= v
-  for k, v in rule.at_most.items():
-    out[f'{k}<={v:g}'] = episode.outcomes[k] <= v
-  for k, v in rule.max_mean_abs.items():
-    out[f'mean_abs_{k}<={v:g}'] = episode.mean_abs[k] <= v
-  ratios = task.tracking_ratios()  # of the episode just run
-  for k, v in rule.tracking.items():
-    out[f'tracking_{k}<={v:g}'] = ratios[k] <= v
-  return out
 
 
 def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
@@ -113,8 +93,8 @@ def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
   """
   evaluator = evaluator or evaluators.SerialEvaluator()
   seeds = rollout.episode_seeds(seed ^ EVAL_SALT, episodes)
-  values = evaluator.map(EpisodeOutcome(json.dumps(cfg, sort_keys=True),
-                                        policy, bool(record)),
+  cfg_json = json.dumps(cfg, sort_keys=True)
+  values = evaluator.map(EpisodeOutcome(cfg_json, policy, bool(record)),
                          seeds, seed ^ EVAL_SALT)
   ran = [info for info in evaluator.last_infos if info is not None]
   infos = [info or dict(success=False, upright_s=0.0, fallen=False,
@@ -144,7 +124,7 @@ def evaluate(cfg: Dict[str, Any], policy, episodes: int, seed: int,
         rows = dict(info['trajectory'])
         rows['episode'] = np.full(len(rows['episode']), k)
         parts.append(rows)
-    task, _ = rollout.build_once(json.dumps(cfg, sort_keys=True))
+    task, _ = rollout.build_once(cfg_json)
     trajectory.save(record, parts, task.action_names)
   return summary
 
