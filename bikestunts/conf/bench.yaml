@@ -15,4 +15,6 @@ batch_candidates: 16      # candidates of the mujoco.batch vs process pool gener
 batch_steps: 300          # control steps of each candidate episode
 batch_workers: 2          # threads (batch) and processes (pool)
 sections: [bicycles, rider, rollout]  # sections to run and rewrite
+baseline: null            # a git ref (e.g. a commit) to time this code against, interleaved (section bench:baseline)
+baseline_rounds: 20       # timed segments per case and version in the baseline comparison
 out: null                 # markdown file whose bench sections are rewritten (null: the repo's docs/performance.md)

@@ -24,6 +24,7 @@ import mujoco
 
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.apps import cli
+from bikestunts.framework.bench import baseline
 from bikestunts.framework.bench import cycles
 from bikestunts.framework.bench import rollout as bench_rollout
 
@@ -34,7 +35,7 @@ SECTIONS = ('bicycles', 'rider', 'rollout')
 def check(args) -> None:
   """The options of conf/bench.yaml; raises ConfigError."""
   for key in ('steps', 'segment', 'repeats', 'rider_segment', 'rollout_seeds',
-              'batch_steps', 'batch_workers'):
+              'batch_steps', 'batch_workers', 'baseline_rounds'):
     config_lib.check_int(key, args[key], 1)
   for key in ('rider_steps', 'rollout_steps', 'rollout_check',
               'batch_candidates'):
@@ -50,6 +51,10 @@ def check(args) -> None:
   if unknown:
     raise config_lib.ConfigError(f'bikes={list(args.bikes)}: unknown bike(s) '
                                  f'{unknown}; valid: {cycles.bike_configs()}')
+  if args.baseline is not None and not isinstance(args.baseline, str):
+    raise config_lib.ConfigError(f'baseline={config_lib.show(args.baseline)}'
+                                 ': must be a git ref (a commit, tag or '
+                                 'branch of this repository)')
   if args.out is not None and not isinstance(args.out, str):
     raise config_lib.ConfigError(f'out={config_lib.show(args.out)}: must be '
                                  'a markdown file path')
@@ -97,6 +102,8 @@ def _run(args, argv: Sequence[str]) -> None:
         cycles.RIDER_SECTION)
   if args.rollout_steps > 0 and 'rollout' in args.sections:
     _rollout_section(args, command, out)
+  if args.baseline is not None:
+    _baseline_section(args, names, command, out)
   print(f'updated {os.path.abspath(out)}')
 
 
@@ -125,6 +132,24 @@ def _rollout_section(args, command: str, out: str) -> None:
   cycles.update_doc(out, bench_rollout.render_section(
       loops, generation, command, cycles.machine_line(), versions),
              bench_rollout.SECTION)
+
+
+def _baseline_section(args, names, command: str, out: str) -> None:
+  """Times this code against `args.baseline`, interleaved, and writes it."""
+  try:
+    results = baseline.compare(
+        args.baseline, [n for n in names if n in cycles.rider_bikes()],
+        rounds=args.baseline_rounds, rider_steps=args.rider_segment,
+        rollouts=args.rollout_seeds if args.rollout_steps > 0 else 0,
+        speed=args.speed)
+  except ValueError as e:
+    raise config_lib.ConfigError(str(e)) from e
+  for name, r in results.items():
+    print(f"{name:>24s}: baseline {r['old_median']:7,.0f}  this code "
+          f"{r['new_median']:7,.0f} control steps/s (median)  speed-up "
+          f"{r['ratio']:.2f}x  same result: {r['same']}")
+  cycles.update_doc(out, baseline.render_section(results, args.baseline,
+                                                 command), baseline.SECTION)
 
 
 if __name__ == '__main__':
