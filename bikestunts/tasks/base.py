@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import math
 from typing import Any, Dict, Mapping, Optional, Sequence
 
 import mujoco
@@ -448,8 +449,9 @@ class BikeTask(base.Task):
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
     data = physics.data.ptr  # mujoco.MjData: no dm_control wrapper per field
-    if (not np.isfinite(data.qpos).all() or not np.isfinite(data.qvel).all()
-        or any(data.warning[w].number for w in _WARNINGS)):
+    warning = data.warning
+    if (not math.isfinite(data.qpos.sum() + data.qvel.sum())
+        or any(warning[w].number for w in _WARNINGS)):
       self.diverged = True
       return
     self._values = self._measure(physics)
@@ -457,8 +459,10 @@ class BikeTask(base.Task):
       self._abs_sums[name] += abs(self._values[name])
     for name in self.spec.success.tracking:
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
-    self.fallen = self._has_fallen(physics)
-    self.outcomes.update(physics, self.context.time, not self.fallen)
+    contacts = data.contact.geom[:data.ncon].tolist() if data.ncon else []
+    self.fallen = self._has_fallen(physics, contacts)
+    self.outcomes.update(physics, self.context.time, not self.fallen,
+                         contacts)
     if self._phases and not self.fallen:
       self._advance_phase(physics)
 
@@ -478,17 +482,21 @@ class BikeTask(base.Task):
     phases_lib.apply_start(self._phases[self.phase], self.targets,
                            self.spec.initial.speed, physics)
 
-  def _has_fallen(self, physics) -> bool:
+  def _has_fallen(self, physics, contacts=None) -> bool:
+    """Whether the cycle has fallen (`contacts`: this step's (geom1, geom2)
+    pairs, listed from the physics if not given)."""
     term = self.spec.termination
+    if contacts is None:
+      d = physics.data.ptr
+      contacts = d.contact.geom[:d.ncon].tolist()
     if abs(physics.roll()) > term.max_roll:
       return True
     if term.max_pitch is not None and abs(physics.pitch()) > term.max_pitch:
       return True
-    data = physics.data.ptr
-    if term.ground_contact and data.ncon:
+    if term.ground_contact:
       # Anything but a tire touching a world (terrain) geom is a fall.
       world, tire = self._world_geom, self._tire_geom
-      for g1, g2 in data.contact.geom[:data.ncon].tolist():  # a few contacts
+      for g1, g2 in contacts:  # a few contacts
         if (world[g1] or world[g2]) and not (tire[g1] or tire[g2]):
           return True
     return False

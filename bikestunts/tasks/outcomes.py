@@ -104,9 +104,12 @@ class Outcomes:
     self._hub = {w: model.name2id(names_lib.BIKE_PREFIX + w, 'body')
                  for w in self._wheels}
     self._world = np.asarray(model.geom_bodyid) == 0
+    self._tire_wheel = {g: w for w, g in self._tire.items()}
+    self._frame = model.name2id(names_lib.BIKE_PREFIX + 'frame', 'body')
+    self._need_bottom = 'curb' in features
     obstacle = features.get('obstacle')
     self._obstacle = (model.name2id(obstacle['geom'], 'geom')
-                      if obstacle else None)
+                      if obstacle else -1)
 
   # ---- episode -------------------------------------------------------------
   def reset(self, physics) -> None:
@@ -123,31 +126,43 @@ class Outcomes:
     self._climbed_at = None
     self.last = first
 
-  def measure(self, physics) -> 'Sample':
-    """The instantaneous quantities the outcomes are built from."""
+  def measure(self, physics, contacts=None) -> 'Sample':
+    """The instantaneous quantities the outcomes are built from.
+
+    Args:
+      physics: The scene's physics.
+      contacts: The (geom1, geom2) pairs of the active contacts, if the
+        caller already listed them this step (`BikeTask.after_step` does).
+    """
     d = physics.data.ptr
+    if contacts is None:
+      contacts = d.contact.geom[:d.ncon].tolist()
     contact = dict.fromkeys(self._wheels, False)
     touched = False
-    tires = {g: w for w, g in self._tire.items()}
-    for g1, g2 in d.contact.geom[:d.ncon].tolist():
-      for a, b in ((g1, g2), (g2, g1)):
-        if a in tires and self._world[b]:
-          contact[tires[a]] = True
-        if b == self._obstacle and not self._world[a]:
-          touched = True
-    need_bottom = 'curb' in self.features
+    tires, world, obstacle = self._tire_wheel, self._world, self._obstacle
+    for g1, g2 in contacts:
+      if g1 in tires and world[g2]:
+        contact[tires[g1]] = True
+      if g2 in tires and world[g1]:
+        contact[tires[g2]] = True
+      if (g2 == obstacle and not world[g1]) or (g1 == obstacle
+                                                and not world[g2]):
+        touched = True
+    x, y, _ = d.xpos[self._frame].tolist()
     return Sample(
         height={w: physics.tire_height(w) for w in self._wheels},
         contact=contact,
-        hub_x={w: float(d.xpos[self._hub[w]][0]) for w in self._wheels},
-        bottom_z=({w: float(physics.tire_bottom(w)[2]) for w in self._wheels}
-                  if need_bottom else {}),
-        yaw=physics.yaw(), xy=physics.frame_position()[:2],
-        touched_obstacle=touched, speed=physics.forward_speed())
+        hub_x={w: float(d.xpos[self._hub[w], 0]) for w in self._wheels},
+        bottom_z=({w: physics.tire_bottom(w)[2] for w in self._wheels}
+                  if self._need_bottom else {}),
+        yaw=physics.yaw(), xy=(x, y), touched_obstacle=touched,
+        speed=physics.forward_speed())
 
-  def update(self, physics, time: float, upright: bool) -> None:
-    """Adds one control step; `upright` is False on the step of a fall."""
-    self.add(self.measure(physics), time, upright)
+  def update(self, physics, time: float, upright: bool,
+             contacts=None) -> None:
+    """Adds one control step; `upright` is False on the step of a fall
+    (`contacts`: as in `measure`)."""
+    self.add(self.measure(physics, contacts), time, upright)
 
   def add(self, m: 'Sample', time: float, upright: bool) -> None:
     """Adds one control step's sample (what `update` measured)."""
@@ -159,7 +174,8 @@ class Outcomes:
     self._yaw = m.yaw
     v['heading_change_deg'] = max(v['heading_change_deg'],
                                   abs(math.degrees(self._unwrapped)))
-    v['distance_m'] = float(np.linalg.norm(np.asarray(m.xy) - self._xy0))
+    v['distance_m'] = math.hypot(m.xy[0] - self._xy0[0],
+                                 m.xy[1] - self._xy0[1])
     hr = m.height['rear_wheel']
     v['max_rear_height_m'] = max(v['max_rear_height_m'], hr)
     if self._two_wheels:

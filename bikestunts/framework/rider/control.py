@@ -141,11 +141,14 @@ class RiderControl:
   def target(self, command: Command) -> pose_lib.PoseTarget:
     """The full-body pose target for a command."""
     d = self.default
-    return dataclasses.replace(
-        d, pelvis=d.pelvis + np.asarray(command.pelvis, float),
-        torso=d.torso + np.asarray(command.torso, float),
-        steer=command.handlebar if self.has_handlebar else 0.0,
-        crank=self.crank_target(command.wheel_speed))
+    # The default pose's other fields, positionally (dataclasses.replace
+    # costs more than the IK's compiled part).
+    return pose_lib.PoseTarget(
+        d.pelvis + np.asarray(command.pelvis, float),
+        d.torso + np.asarray(command.torso, float), d.pelvis_pitch,
+        command.handlebar if self.has_handlebar else 0.0,
+        self.crank_target(command.wheel_speed), d.elbow_out, d.knee_out,
+        d.foot_pitch)
 
   def apply(self, command: Command) -> pose_lib.Pose:
     """Writes servo targets, brakes and the seat weld for one control step."""

@@ -18,6 +18,7 @@ import functools
 import math
 from typing import Dict, Mapping, Optional
 
+import numba
 import numpy as np
 
 from bikestunts.framework.sim import bicycle
@@ -41,6 +42,10 @@ def _ry(a):
 # ---- float 3-vector math for the solver's hot path. numpy's per-call
 # overhead dominates on 3-vectors, so `solve` works on tuples of floats.
 # A matrix is the tuple of its three columns (a frame's x, y, z axes).
+# The limb solve (`_limbs`) and what it calls are compiled with numba
+# (no fastmath: IEEE arithmetic and the C library's math functions, the
+# same floats as the interpreter gives; cached on disk after the first run).
+_jit = numba.njit(cache=True)
 
 
 def _vec(a):
@@ -50,36 +55,44 @@ def _vec(a):
   return (float(a[0]), float(a[1]), float(a[2]))
 
 
+@_jit
 def _add(a, b):
   return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
 
 
+@_jit
 def _sub(a, b):
   return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
+@_jit
 def _scale(k, a):
   return (k * a[0], k * a[1], k * a[2])
 
 
+@_jit
 def _dot(a, b):
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
+@_jit
 def _cross(a, b):
   return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
           a[0] * b[1] - a[1] * b[0])
 
 
+@_jit
 def _norm(a):
   return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
 
 
+@_jit
 def _unit(a):
   n = _norm(a)
   return (a[0] / n, a[1] / n, a[2] / n)
 
 
+@_jit
 def _direction(a, b):
   """Unit vector from point a to point b."""
   x, y, z = b[0] - a[0], b[1] - a[1], b[2] - a[2]
@@ -87,12 +100,14 @@ def _direction(a, b):
   return (x / n, y / n, z / n)
 
 
+@_jit
 def _reject(v, d):
   """Component of v normal to the unit vector d."""
   k = _dot(v, d)
   return (v[0] - k * d[0], v[1] - k * d[1], v[2] - k * d[2])
 
 
+@_jit
 def _clip(x, lo, hi):
   return lo if x < lo else hi if x > hi else x
 
@@ -110,6 +125,7 @@ def _matmul(a, b):
   return (_mul(a, b[0]), _mul(a, b[1]), _mul(a, b[2]))
 
 
+@_jit
 def _rotate(axis, angle, v):
   """`_rot(axis, angle) @ v` with float tuples: v + s K v + (1 - c) K K v."""
   ax, ay, az = axis
@@ -139,6 +155,7 @@ def _rz_cols(a):
   return ((c, s, 0.0), (-s, c, 0.0), (0.0, 0.0, 1.0))
 
 
+@_jit
 def relative_joints(parent, child, signs=(1.0, 1.0, 1.0)):
   """Angles of three hinges (axes ±y, ±x, ±z, in order) turning the parent
   frame into the child frame.
@@ -292,18 +309,18 @@ class PoseTarget:
 
 
 class _Points(Mapping):
-  """Read-only name -> np.ndarray map built from float tuples on first use.
+  """Read-only name -> np.ndarray map built by `make()` on first use.
 
   `solve` runs every control step and its caller rarely reads the points, so
   the arrays are only made when asked for.
   """
 
-  def __init__(self, names, values):
-    self._names, self._values, self._arrays = names, values, None
+  def __init__(self, names, make):
+    self._names, self._make, self._arrays = names, make, None
 
   def _dict(self):
     if self._arrays is None:
-      self._arrays = dict(zip(self._names, np.array(self._values)))
+      self._arrays = dict(zip(self._names, np.array(self._make())))
     return self._arrays
 
   def __getitem__(self, name):
@@ -346,6 +363,7 @@ class Pose:
     return out
 
 
+@_jit
 def _two_link(root, target, l1, l2, bow):
   """Middle joint of a 2-link chain root -> target bowing towards `bow`.
 
@@ -362,13 +380,14 @@ def _two_link(root, target, l1, l2, bow):
   bx, by, bz = bx / nb, by / nb, bz / nb
   reachable = abs(l1 - l2) <= dist <= l1 + l2
   dc = _clip(dist, abs(l1 - l2) + 1e-9, l1 + l2 - 1e-9)
-  cos_a = (l1**2 + dc**2 - l2**2) / (2 * l1 * dc)
+  cos_a = (l1 * l1 + dc * dc - l2 * l2) / (2 * l1 * dc)  # x * x: exact, as compiled
   a = math.acos(_clip(cos_a, -1.0, 1.0))
   ca, sa = l1 * math.cos(a), l1 * math.sin(a)
   return (root[0] + ca * dx + sa * bx, root[1] + ca * dy + sa * by,
           root[2] + ca * dz + sa * bz), reachable
 
 
+@_jit
 def _limb_frame(direction, child_dir, bend_sign, fallback_x):
   """Frame (columns) of a proximal segment lying along `direction` (its -z).
 
@@ -425,6 +444,7 @@ _SIDES = tuple(
     for side, sgn in (('left', 1.0), ('right', -1.0)))
 
 
+@_jit
 def _leg_plane(hip, pedal, knee_out, sgn):
   """The leg plane for a hip and pedal: (knee bow b, normal n, foot x0).
 
@@ -439,6 +459,7 @@ def _leg_plane(hip, pedal, knee_out, sgn):
   return b, n, x0
 
 
+@_jit
 def _leg_chain(hip, pedal, plane, ball, thigh, shank, foot_pitch):
   """Thigh frame, knee and ankle angles with the foot at `foot_pitch`.
 
@@ -491,67 +512,120 @@ def _trunk(lumbar, shoulder_offset, hip_offset, pelvis, torso, pelvis_pitch):
           shoulders, hips, quat)
 
 
-def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
-          target: PoseTarget) -> Pose:
-  """Joint targets that put hands on grips and feet on pedals."""
-  # Python floats throughout: numpy scalars would make every operation slow.
-  steer, crank = float(target.steer), float(target.crank)
-  elbow_out, knee_out = float(target.elbow_out), float(target.knee_out)
-  p_pel = np.asarray(target.pelvis, float)
-  lumbar, shoulder_offset, hip_offset, ball, thigh, shank, upper_arm, l2 = (
-      geo.ik_floats)
-  r_pel, r_torso, q, shoulders, hips, quat = _trunk(
-      lumbar, shoulder_offset, hip_offset, _vec(p_pel), _vec(target.torso),
-      float(target.pelvis_pitch))
-  joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
-                pelvis_transverse=q[2])
-  point_names, point_values = [], []
+# Per side (left, right): the y sign and the hinge signs of shoulder and hip.
+_SGN = tuple(float(side[1]) for side in _SIDES)
+_ARM_SIGNS = tuple(tuple(float(x) for x in side[2]) for side in _SIDES)
+_LEG_SIGNS = tuple(tuple(float(x) for x in side[3]) for side in _SIDES)
+# The limb joints in the order `_limbs` returns them (left side, then right).
+_LIMB_JOINTS = tuple(n for side in _SIDES for n in side[4])
+
+
+@_jit
+def _limbs(steer, crank, elbow_out, knee_out, pitch0, steer_point, steer_axis,
+           grip, has_grips, axle, crank_length, pedal_offset, crank_on_fork,
+           r_pel, r_torso, shoulders, hips, ball, thigh, shank, upper_arm, l2,
+           lo, hi, sgns, arm_signs, leg_signs):  # pylint: disable=too-many-arguments
+  """Arms and legs of a solve (compiled).
+
+  Returns (the 13 limb joint angles of each side, left then right, in
+  `_LIMB_JOINTS` order; reachable; points[side, k] for k = shoulder, elbow,
+  grip, hip, knee, ankle, pedal, elbow and grip NaN without a handlebar).
+  """
+  c, axis = steer_point, steer_axis
+  gx, gy, gz = grip
+  grips = (_add(c, _rotate(axis, steer, _sub((gx, gy, gz), c))),
+           _add(c, _rotate(axis, steer, _sub((gx, -gy, gz), c))))
+  arm = (crank_length * math.cos(crank), 0.0,
+         crank_length * -math.sin(crank))  # right pedal
+  right = _add(_add(axle, arm), (0.0, -pedal_offset, 0.0))
+  left = _add(_sub(axle, arm), (0.0, pedal_offset, 0.0))
+  if crank_on_fork:
+    left = _add(c, _rotate(axis, steer, _sub(left, c)))
+    right = _add(c, _rotate(axis, steer, _sub(right, c)))
+  pedals = (left, right)
+  values = np.empty(26)
+  points = np.full((2, 7, 3), np.nan)
   reachable = True
-  grips = bike._grips(steer)
-  pedals = bike._pedals(crank, steer)
-  lo, hi = _ANKLE_RANGE
-  pitch0 = float(target.foot_pitch)
-  for k, (side, sgn, arm_signs, leg_signs, names, pnames) in enumerate(_SIDES):
+  for k in range(2):
+    sgn = sgns[k]
     # ---- arm: scapula fixed at 0, wrist straight.
     shoulder = shoulders[k]
-    point_names.append(pnames[0])
-    point_values.append(shoulder)
-    if grips is not None:
-      grip = grips[k]
+    q = (0.0, 0.0, 0.0)
+    e = 0.0
+    if has_grips:
+      grip_k = grips[k]
       bow = (0.0, math.sin(elbow_out) * sgn, -math.cos(elbow_out))
-      elbow, ok = _two_link(shoulder, grip, upper_arm, l2, bow)
-      reachable &= ok
+      elbow, ok = _two_link(shoulder, grip_k, upper_arm, l2, bow)
+      reachable = reachable and ok
       u = _direction(shoulder, elbow)
-      f = _direction(elbow, grip) if ok else u
+      f = _direction(elbow, grip_k) if ok else u
       r_ua = _limb_frame(u, f, 1.0, r_torso[0])
       e = math.atan2(_dot(f, r_ua[0]), -_dot(f, r_ua[2]))
-      q = relative_joints(r_torso, r_ua, arm_signs)
-      point_names += pnames[1:3]
-      point_values += (elbow, _add(elbow, _scale(l2, f)))
-    else:  # no handlebar: arms hang
-      q, e = (0.0, 0.0, 0.0), 0.0
+      q = relative_joints(r_torso, r_ua, arm_signs[k])
+      points[k, 1] = elbow
+      points[k, 2] = _add(elbow, _scale(l2, f))
     # ---- leg: the foot keeps its pitch in the leg plane, or pitches further
     # (toe down or up) when the ankle would leave its range.
     hip = hips[k]
     pedal = pedals[k]
     plane = _leg_plane(hip, pedal, knee_out, sgn)
     pitch = pitch0
-    for _ in range(20):
-      chain = _leg_chain(hip, pedal, plane, ball, thigh, shank, pitch)
+    chain = _leg_chain(hip, pedal, plane, ball, thigh, shank, pitch)
+    for _ in range(19):
       excess = chain[2] - _clip(chain[2], lo, hi)
       if abs(excess) < 1e-9:
         break
       pitch += excess
+      chain = _leg_chain(hip, pedal, plane, ball, thigh, shank, pitch)
     r_th, kn, ank, knee, ankle, ok = chain
-    q_hip = relative_joints(r_pel, r_th, leg_signs)
-    reachable &= ok
-    joints.update(zip(names, (0.0, 0.0, 0.0, 0.0, q[0], q[1], q[2], e)
-                      + q_hip + (kn, ank)))
-    point_names += pnames[3:]
-    point_values += (hip, knee, ankle, pedal)
+    q_hip = relative_joints(r_pel, r_th, leg_signs[k])
+    reachable = reachable and ok
+    j = 13 * k
+    values[j:j + 4] = 0.0
+    values[j + 4], values[j + 5], values[j + 6], values[j + 7] = (
+        q[0], q[1], q[2], e)
+    values[j + 8], values[j + 9], values[j + 10] = q_hip
+    values[j + 11], values[j + 12] = kn, ank
+    points[k, 0] = shoulder
+    points[k, 3] = hip
+    points[k, 4] = knee
+    points[k, 5] = ankle
+    points[k, 6] = pedal
+  return values, reachable, points
+
+
+_ARM_POINTS = (0, 1, 2, 3, 4, 5, 6)
+_NO_ARM_POINTS = (0, 3, 4, 5, 6)
+
+
+def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
+          target: PoseTarget) -> Pose:
+  """Joint targets that put hands on grips and feet on pedals."""
+  # Python floats throughout: numpy scalars would make every operation slow.
+  p_pel = np.asarray(target.pelvis, float)
+  lumbar, shoulder_offset, hip_offset, ball, thigh, shank, upper_arm, l2 = (
+      geo.ik_floats)
+  r_pel, r_torso, q, shoulders, hips, quat = _trunk(
+      lumbar, shoulder_offset, hip_offset, _vec(p_pel), _vec(target.torso),
+      float(target.pelvis_pitch))
+  point, axis, grip, axle, length, offset = bike._floats
+  has_grips = grip is not None
+  values, reachable, points = _limbs(
+      float(target.steer), float(target.crank), float(target.elbow_out),
+      float(target.knee_out), float(target.foot_pitch), point, axis,
+      grip if has_grips else (0.0, 0.0, 0.0), has_grips, axle, length,
+      offset, bool(bike.crank_on_fork), r_pel, r_torso, shoulders, hips,
+      ball, thigh, shank, upper_arm, l2, float(_ANKLE_RANGE[0]),
+      float(_ANKLE_RANGE[1]),
+      _SGN, _ARM_SIGNS, _LEG_SIGNS)
+  joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
+                pelvis_transverse=q[2])
+  joints.update(zip(_LIMB_JOINTS, values.tolist()))
+  rows = _ARM_POINTS if has_grips else _NO_ARM_POINTS
+  names = [side[5][k] for side in _SIDES for k in rows]
   return Pose(joints=joints, pelvis_pos=p_pel, pelvis_quat=np.array(quat),
               reachable=bool(reachable),
-              points=_Points(point_names, point_values))
+              points=_Points(names, lambda: points[:, rows].reshape(-1, 3)))
 
 
 def _shoulder_z(geo):

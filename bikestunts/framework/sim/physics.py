@@ -23,6 +23,7 @@ from bikestunts.framework.sim import scene as scene_lib
 
 P = names.BIKE_PREFIX
 _TERRAIN_GROUP = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # terrain: geom group 0
+_DOWN = np.array([0.0, 0.0, -1.0])
 free_joint_id = names.free_joint_id
 
 
@@ -64,6 +65,14 @@ class BikePhysics(mjcf.Physics):
                    for w, g in ix['tire'].items()}
     return ix
 
+  @functools.cached_property
+  def _ray_start(self) -> np.ndarray:
+    return np.zeros(3)  # mj_ray's start point, reused (tire_height)
+
+  @functools.cached_property
+  def _ray_geom(self) -> np.ndarray:
+    return np.zeros(1, np.int32)  # mj_ray's hit geom out-argument
+
   def has_joint(self, name: str) -> bool:
     """Whether the cycle has hinge `name` (e.g. 'steer', 'crank')."""
     return name in self._ix['dof']
@@ -87,23 +96,28 @@ class BikePhysics(mjcf.Physics):
     plus w·|a_z| (flat) along the axle, or sqrt(r²(1 - a_z²) + w² a_z²)
     below the hub (round), so that a leaning tire on the ground reads 0.
     """
+    return np.array(self._tire_bottom(wheel))
+
+  def _tire_bottom(self, wheel: str) -> tuple:
+    """`tire_bottom` as a tuple of floats (it runs every control step)."""
     g = self._ix['tire'][wheel]
     d = self.data.ptr
-    hub = d.geom_xpos[g]
-    axle = d.geom_xmat[g].reshape(3, 3)[:, 2]
+    hx, hy, hz = d.geom_xpos[g].tolist()
+    xmat = d.geom_xmat[g].tolist()  # row-major: the axle is column 2
+    ax, ay, az = xmat[2], xmat[5], xmat[8]
     r, (w, flat) = self._ix['radius'][wheel], self._ix['tread'][wheel]
-    a_z = float(axle[2])
-    across = math.sqrt(max(0.0, 1.0 - a_z * a_z))
+    across = math.sqrt(max(0.0, 1.0 - az * az))
     if across < 1e-9:  # axle vertical (a tire lying flat): its rim, anywhere
-      return hub - np.array([0.0, 0.0, w])
+      return hx, hy, hz - w
     # Down in the wheel plane: -(e_z - a_z a) / |...|.
-    down = -(np.array([0.0, 0.0, 1.0]) - a_z * axle) / across
+    dx, dy, dz = az * ax / across, az * ay / across, -(1.0 - az * az) / across
     if flat:
-      return hub + r * down - w * math.copysign(1.0, a_z) * axle
+      k = w * math.copysign(1.0, az)
+      return hx + r * dx - k * ax, hy + r * dy - k * ay, hz + r * dz - k * az
     # Round tread: the ellipsoid's lowest point, from its support function.
-    depth = math.sqrt(r * r * across * across + w * w * a_z * a_z)
-    point = hub + (r * r * across * down - w * w * a_z * axle) / depth
-    return point
+    depth = math.sqrt(r * r * across * across + w * w * az * az)
+    a, b = r * r * across / depth, w * w * az / depth
+    return hx + a * dx - b * ax, hy + a * dy - b * ay, hz + a * dz - b * az
 
   def tire_height(self, wheel: str) -> float:
     """Height of a tire's lowest point above the terrain below it, m.
@@ -113,36 +127,37 @@ class BikePhysics(mjcf.Physics):
     if there is none. Slightly negative while the soft contact presses the
     tire into the ground.
     """
-    bottom = self.tire_bottom(wheel)
-    start = np.array([bottom[0], bottom[1],
-                      self.data.ptr.geom_xpos[self._ix['tire'][wheel]][2]])
-    geomid = np.zeros(1, np.int32)
-    dist = mujoco.mj_ray(self.model.ptr, self.data.ptr, start,
-                         np.array([0.0, 0.0, -1.0]), _TERRAIN_GROUP, 1, -1,
-                         geomid)
+    x, y, z = self._tire_bottom(wheel)
+    start = self._ray_start
+    start[0], start[1] = x, y
+    start[2] = self.data.ptr.geom_xpos[self._ix['tire'][wheel], 2]
+    dist = mujoco.mj_ray(self.model.ptr, self.data.ptr, start, _DOWN,
+                         _TERRAIN_GROUP, 1, -1, self._ray_geom)
     if dist < 0:
       return 10.0  # nothing below: far above the ground
-    return float(bottom[2] - (start[2] - dist))
+    return z - (float(start[2]) - dist)
 
   # ---- frame orientation -----------------------------------------------------
   def frame_xmat(self) -> np.ndarray:
     """Rotation matrix (3x3) of the bicycle frame in the world."""
     return self.data.xmat[self._ix['frame']].reshape(3, 3)
 
+  # roll, pitch and yaw read the raw row-major xmat (r[i, j] = x[3 i + j]):
+  # they run every control step, and dm_control's wrapper costs µs a call.
   def roll(self) -> float:
     """Roll (lean) angle α, rad; > 0 leaning right."""
-    r = self.frame_xmat()
-    return math.atan2(r[2, 1], r[2, 2])
+    r = self.data.ptr.xmat[self._ix['frame']]
+    return math.atan2(r[7], r[8])
 
   def pitch(self) -> float:
     """Pitch angle β, rad; > 0 nose up."""
-    r = self.frame_xmat()
-    return math.asin(min(max(float(r[2, 0]), -1.0), 1.0))
+    r = self.data.ptr.xmat[self._ix['frame']]
+    return math.asin(min(max(float(r[6]), -1.0), 1.0))
 
   def yaw(self) -> float:
     """Heading γ, rad; > 0 turned left of +x."""
-    r = self.frame_xmat()
-    return math.atan2(r[1, 0], r[0, 0])
+    r = self.data.ptr.xmat[self._ix['frame']]
+    return math.atan2(r[3], r[0])
 
   def heading_axes(self) -> tuple[np.ndarray, np.ndarray]:
     """Horizontal forward and left unit vectors of the frame's heading."""
@@ -219,10 +234,10 @@ class BikePhysics(mjcf.Physics):
 
   def forward_speed(self) -> float:
     """Frame velocity along its horizontal heading, m/s."""
-    forward, _ = self.heading_axes()
-    vel = self.data.cvel[self._ix['frame'], 3:]
+    g = self.yaw()
+    _, _, _, vx, vy, _ = self.data.ptr.cvel[self._ix['frame']].tolist()
     # cvel's linear part is at the subtree COM; fine for heading speed.
-    return float(vel @ forward)
+    return vx * math.cos(g) + vy * math.sin(g)
 
   def frame_position(self) -> np.ndarray:
     """World position of the frame origin (rear contact point at rest)."""
