@@ -31,9 +31,9 @@ from bikestunts.tasks import rewards as rewards_lib
 from bikestunts.tasks import states as states_lib
 
 P = physics_lib.P
-_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC,
-             mujoco.mjtWarning.mjWARN_BADQPOS,
-             mujoco.mjtWarning.mjWARN_BADQVEL)
+_WARNINGS = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC,
+                              mujoco.mjtWarning.mjWARN_BADQPOS,
+                              mujoco.mjtWarning.mjWARN_BADQVEL)]
 
 
 @dataclasses.dataclass
@@ -255,6 +255,10 @@ class BikeTask(base.Task):
   def __init__(self, spec: TaskSpec, random=None):
     super().__init__(random=random)
     self.spec = spec
+    # Measure every outcome (eval, play, the Environment); the search turns
+    # it off and then measures them only if the task reads some.
+    self.report_outcomes = True
+    self._reads_outcomes = True
     self._states = states_lib.lookup(spec.states)
     self._actions = actions_lib.lookup(spec.actions)
     self._phases = list(spec.phases)
@@ -328,6 +332,15 @@ class BikeTask(base.Task):
         raise ValueError(f'task {self.spec.name!r}: state {s.name!r} needs a '
                          f'front wheel, which bike {bike.name!r} lacks')
 
+  def outcomes_read(self) -> list:
+    """The outcomes the task itself reads: its success rule's, its final
+    reward's and its phase ends' (the rest are only reported)."""
+    used = list(self.spec.success.at_least) + list(self.spec.success.at_most)
+    used += [t['outcome'] for t in self._final]
+    used += [s for s in phases_lib.signals_of(self._phases)
+             if s not in states_lib.STATES]
+    return sorted(set(used))
+
   # ---- episode ----------------------------------------------------------
   def initialize_episode(self, physics: physics_lib.BikePhysics) -> None:
     """Draws an initial state from D and the user command schedules."""
@@ -386,6 +399,7 @@ class BikeTask(base.Task):
     per-geom masks of the fall check (np.isin per step costs ~20 µs)."""
     self.control = rider_control.RiderControl(physics, self.spec.control_dt)
     self.outcomes = outcomes_lib.Outcomes(physics, self.spec.control_dt)
+    self._reads_outcomes = bool(self.outcomes_read())
     tires = [physics.model.name2id(P + w + '_tire', 'geom')
              for w in ('rear_wheel', 'front_wheel') if physics.has_joint(w)]
     self._world_geom = physics.model.geom_bodyid == 0
@@ -449,9 +463,8 @@ class BikeTask(base.Task):
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
     data = physics.data.ptr  # mujoco.MjData: no dm_control wrapper per field
-    warning = data.warning
     if (not math.isfinite(data.qpos.sum() + data.qvel.sum())
-        or any(warning[w].number for w in _WARNINGS)):
+        or data.warning.number[_WARNINGS].any()):
       self.diverged = True
       return
     self._values = self._measure(physics)
@@ -461,8 +474,9 @@ class BikeTask(base.Task):
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
     contacts = data.contact.geom[:data.ncon].tolist() if data.ncon else []
     self.fallen = self._has_fallen(physics, contacts)
-    self.outcomes.update(physics, self.context.time, not self.fallen,
-                         contacts)
+    if self.report_outcomes or self._reads_outcomes:
+      self.outcomes.update(physics, self.context.time, not self.fallen,
+                           contacts)
     if self._phases and not self.fallen:
       self._advance_phase(physics)
 
@@ -562,7 +576,10 @@ class BikeTask(base.Task):
     return out
 
   def outcome_values(self) -> Dict[str, float]:
-    """The episode's outcomes so far (tasks/outcomes.py)."""
+    """The episode's outcomes so far (tasks/outcomes.py); empty if they were
+    not measured (`report_outcomes` off and none read by the task)."""
+    if not (self.report_outcomes or self._reads_outcomes):
+      return {}
     return dict(self.outcomes.values)
 
   @property

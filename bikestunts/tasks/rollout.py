@@ -56,7 +56,8 @@ def substeps(physics: physics_lib.BikePhysics, task: task_lib.BikeTask) -> int:
 
 
 def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
-                policy, seed: int, recorder=None) -> Episode:
+                policy, seed: int, recorder=None,
+                report_outcomes: bool = True) -> Episode:
   """Runs one episode from the initial state drawn with `seed`.
 
   Args:
@@ -67,8 +68,12 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
     seed: Seed of the initial state and command schedules.
     recorder: Optionally called as recorder(task, physics) after each
       control step (`trajectory.Recorder`).
+    report_outcomes: Measure every stunt outcome (else only those the task
+      reads, as the search does: its score needs no others; then
+      `Episode.outcomes` is empty for a task that reads none).
   """
   task._random = np.random.RandomState(seed)  # pylint: disable=protected-access
+  task.report_outcomes = report_outcomes or recorder is not None
   task.initialize_episode(physics)
   if hasattr(policy, 'reset'):
     policy.reset()

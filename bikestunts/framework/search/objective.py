@@ -51,7 +51,8 @@ class EpisodeObjective:
   def __call__(self, candidate, generation_seed: int):
     task, physics = rollout.build_once(self.cfg_json)
     policy = self.policy(candidate)
-    episodes = [rollout.run_episode(task, physics, policy, s)
+    episodes = [rollout.run_episode(task, physics, policy, s,
+                                    report_outcomes=False)
                 for s in rollout.episode_seeds(
                     generation_seed, self.episodes or task.spec.episodes)]
     info = dict(steps=sum(e.steps for e in episodes),
