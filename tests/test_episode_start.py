@@ -40,13 +40,31 @@ def test_initial_states_fill_value_plus_minus_noise():
 
 
 def test_one_physics_step_per_control_step_when_they_are_equal():
-  task, physics = _build('task.control_dt=0.002')
+  task, physics = _build('task.control_dt=0.002', 'sim.timestep=0.002')
   assert rollout.substeps(physics, task) == 1
   task._random = np.random.RandomState(0)
   task.initialize_episode(physics)
   t0 = physics.data.time
   task.control.advance()
   assert physics.data.time - t0 == pytest.approx(0.002)
+
+
+def test_the_default_control_step_is_three_physics_steps():
+  task, physics = _build()
+  assert rollout.substeps(physics, task) == 3
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  t0 = physics.data.time
+  task.control.advance()
+  assert physics.data.time - t0 == pytest.approx(0.01, abs=1e-12)
+
+
+def test_the_suggested_control_dt_is_accepted():
+  """The suggestion in the message is printed precisely enough to pass."""
+  with pytest.raises(config_lib.ConfigError) as e:
+    rollout.check_control_dt(0.002, 1 / 300)
+  suggested = float(str(e.value).rsplit('task.control_dt=', 1)[1])
+  assert rollout.check_control_dt(suggested, 1 / 300) == 1
 
 
 @pytest.mark.parametrize('control_dt,timestep,message', [

@@ -56,7 +56,7 @@ def test_export_loads_standalone(tmp_path, bike, terrain):
   reference = mjcf.Physics.from_mjcf_model(scene.model).model
   assert (model.nbody, model.njnt, model.ngeom, model.nhfield) == (
       reference.nbody, reference.njnt, reference.ngeom, reference.nhfield)
-  assert model.opt.timestep == pytest.approx(0.002)
+  assert model.opt.timestep == pytest.approx(1 / 300)  # conf/sim/default
   np.testing.assert_allclose(model.hfield_data, reference.hfield_data,
                              atol=1e-6)  # height fields travel inline
   assert model.nkey == 0  # no rider, no riding keyframe

@@ -123,8 +123,8 @@ def check_control_dt(control_dt: float, timestep: float,
     near = sorted({max(1, math.floor(ratio)), max(1, math.ceil(ratio))})
     raise config_lib.ConfigError(
         f'{key}={control_dt:g} is {ratio:g} physics steps of sim.timestep='
-        f'{timestep:g}; it must be a whole number of them, e.g. '
-        + ' or '.join(f'{key}={n * timestep:g}' for n in near))
+        f'{timestep:.10g}; it must be a whole number of them, e.g. '
+        + ' or '.join(f'{key}={n * timestep:.10g}' for n in near))
   return steps
 
 

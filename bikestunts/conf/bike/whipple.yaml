@@ -35,6 +35,6 @@ seat: [0.3, 1.0]
 grips: [0.88, 0.22, 1.0]
 contact:                      # validation tightens these (docs/validation.md)
   friction: 2.0
-  solref: [-2.0e+4, -700.0]
+  solref: [-2.0e+4, -400.0]
   solimp: [0.95, 0.99, 0.001, 0.5, 2.0]
 frame_color: [0.2, 0.4, 0.8, 1.0]

@@ -14,5 +14,5 @@ torque_limits:                # N m, Tan et al. 2014 Table 4, balance and steeri
   ankle: 500.0
 servo_saturation: 0.25        # rad; kp = torque limit / this
 damping_ratio: 1.0            # kv = 2 zeta sqrt(kp I_distal)
-armature: 0.01                # kg m^2 per hinge
+armature: 0.04                # kg m^2 per hinge (keeps the arms from ringing at 3 ms)
 seated: true                  # initial state of rider_seat_weld

@@ -16,7 +16,7 @@ torque_limits:                # N m, Table 4, balance and steering (flat)
   ankle: 500.0
 servo_saturation: 0.25        # rad; kp = torque limit / this
 damping_ratio: 1.0            # kv = 2 zeta sqrt(kp I_distal)
-armature: 0.01                # kg m^2 per hinge
+armature: 0.04                # kg m^2 per hinge (keeps the arms from ringing at 3 ms)
 seated: true                  # initial state of rider_seat_weld
 skin_color: [0.97, 0.95, 0.93, 1.0]    # white face paint
 shirt_color: [0.98, 0.80, 0.10, 1.0]   # yellow

@@ -102,7 +102,7 @@ class RiderSpec:
   torque_limits: TorqueLimits = dataclasses.field(default_factory=TorqueLimits)
   servo_saturation: float = 0.25
   damping_ratio: float = 1.0
-  armature: float = 0.01
+  armature: float = 0.04
   seated: bool = True
   skin_color: tuple = (0.87, 0.70, 0.58, 1.0)
   shirt_color: tuple = (0.85, 0.25, 0.15, 1.0)

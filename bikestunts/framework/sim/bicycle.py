@@ -103,8 +103,9 @@ class Contact:
   The default `solref` is in MuJoCo's direct form (-stiffness, -damping).
   The damping also sets how hard the friction rows resist slip, and it is
   what makes the tires roll without slip as the Whipple benchmark assumes:
-  700 keeps the benchmark's eigenvalues within 2% at the default 2 ms
-  timestep (docs/validation.md); damping x timestep must stay below ~1.5.
+  400 keeps the benchmark's weave and castering eigenvalues within 2% at
+  the default 1/300 s timestep (docs/validation.md); damping x timestep
+  must stay below ~1.5 (400 x 1/300 = 1.33).
 
   Attributes:
     friction: Sliding friction coefficient.
@@ -112,7 +113,7 @@ class Contact:
     solimp: MuJoCo solimp (dmin, dmax, width, midpoint, power).
   """
   friction: float = 1.2
-  solref: Sequence[float] = (-2e4, -700.0)
+  solref: Sequence[float] = (-2e4, -400.0)
   solimp: Sequence[float] = (0.95, 0.99, 0.001, 0.5, 2.0)
 
 

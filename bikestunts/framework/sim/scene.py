@@ -16,9 +16,10 @@ from bikestunts.framework.sim import names
 from bikestunts.framework.sim import terrain as terrain_lib
 
 BIKE_PREFIX = names.BIKE_PREFIX
-# Stiffness of the rider's equalities: solref time constant (s) and damping
-# ratio. 4 ms is twice the default timestep, MuJoCo's stable minimum.
-EQUALITY_SOLREF = (0.004, 1.0)
+# Stiffness of the rider's equalities: solref time constant in timesteps and
+# damping ratio. Two timesteps is MuJoCo's stable minimum (its refsafe
+# clamps shorter ones to it): 6.7 ms at the default 1/300 s.
+EQUALITY_TIMESTEPS, EQUALITY_DAMPING = 2.0, 1.0
 
 
 @dataclasses.dataclass
@@ -35,7 +36,7 @@ class SimOptions:
     noslip_iterations: Extra no-slip iterations on friction (0 = off).
     impratio: Ratio of frictional to normal constraint impedance.
   """
-  timestep: float = 0.002
+  timestep: float = 1.0 / 300.0
   integrator: str = 'implicitfast'
   cone: str = 'elliptic'
   solver: str = 'Newton'
@@ -124,13 +125,15 @@ def build(bike: Union[bicycle.BicycleSpec, Mapping[str, Any]],
   attachment.add('freejoint', name='root')
   rider_pose = None
   if rider_spec is not None:
-    rider_pose = _attach_rider(root, bike_model, attachment, rider_spec, spec)
+    rider_pose = _attach_rider(root, bike_model, attachment, rider_spec, spec,
+                               [EQUALITY_TIMESTEPS * sim.timestep,
+                                EQUALITY_DAMPING])
   return Scene(model=root, bike=spec, arena=arena, sim=sim, rider=rider_spec,
                rider_pose=rider_pose)
 
 
 def _attach_rider(root: mjcf.RootElement, bike_model: mjcf.RootElement,
-           bike_frame, spec: rider_lib.RiderSpec, bike_spec):
+           bike_frame, spec: rider_lib.RiderSpec, bike_spec, solref):
   """Attaches the rider to a scene in the default riding pose.
 
   Args:
@@ -139,6 +142,7 @@ def _attach_rider(root: mjcf.RootElement, bike_model: mjcf.RootElement,
     bike_frame: The cycle's attachment frame (its pos and quat are used).
     spec: The rider.
     bike_spec: The cycle's `BicycleSpec`.
+    solref: The solref of the hand, foot and seat equalities.
 
   Returns:
     The `pose.Pose` of the default riding pose (joint targets; the model's
@@ -156,7 +160,6 @@ def _attach_rider(root: mjcf.RootElement, bike_model: mjcf.RootElement,
   frame.pos = list(bpos + rider_lib.quat_mat(bquat) @ pose.pelvis_pos)
   frame.quat = list(rider_lib.quat_mul(bquat, pose.pelvis_quat))
   frame.add('freejoint', name='root')
-  solref = list(EQUALITY_SOLREF)
   for side in ('left', 'right'):
     bike_grip = bike_model.find('site', f'grip_{side}')
     if bike_grip is not None:
