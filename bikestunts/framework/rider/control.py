@@ -102,6 +102,18 @@ class RiderControl:
     legs = np.array([n.split('_')[0] in ('hip', 'knee', 'ankle')
                      for n in names])
     self._velocity_lead = np.where(legs, kv / kp, 0.0)
+    # ctrl = q + lead (q - q_prev) / dt = (1 + lead / dt) q - (lead / dt) q_prev
+    self._lead_now = 1.0 + self._velocity_lead / control_dt
+    self._lead_prev = self._velocity_lead / control_dt
+    ids = self._ctrl_ids
+    self._ctrl = (slice(int(ids[0]), int(ids[0]) + len(ids))
+                  if np.array_equal(ids, np.arange(ids[0], ids[0] + len(ids)))
+                  else ids)  # a slice writes faster than an index array
+    # The raw pointers and stepping scheme for advance(), fixed once the
+    # model is compiled.
+    self._m, self._d = model.ptr, physics.data.ptr
+    self._plain_step = (not physics.legacy_step or model.opt.integrator
+                        == mujoco.mjtIntegrator.mjINT_RK4)
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
@@ -158,10 +170,12 @@ class RiderControl:
     # solve lists the joints in one fixed order, that of _joint_names.
     q = np.fromiter(pose.joints.values(), float, len(self._joint_names))
     pedalling = self._crank_ref is not None
-    rate = (np.zeros_like(q) if self._previous is None or not pedalling
-            else (q - self._previous) / self.control_dt)
+    if self._previous is None or not pedalling:
+      self._d.ctrl[self._ctrl] = q
+    else:  # q + lead * (q - previous) / dt
+      self._d.ctrl[self._ctrl] = self._lead_now * q - self._lead_prev * (
+          self._previous)
     self._previous = q
-    physics.data.ctrl[self._ctrl_ids] = q + self._velocity_lead * rate
     brakes = (command.front_brake, command.rear_brake)
     if brakes != self._brakes:  # most steps leave them as they are
       if self.has_handlebar:
@@ -189,9 +203,8 @@ class RiderControl:
     from qpos/qvel up to date. Invalid states still raise `PhysicsError`.
     """
     physics = self.physics
-    m, d = physics.model.ptr, physics.data.ptr
-    if (not physics.legacy_step
-        or m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4):
+    m, d = self._m, self._d
+    if self._plain_step:
       physics.step(nstep=self.substeps)  # other stepping schemes: as is
       return
     with physics.check_invalid_state():

@@ -594,8 +594,10 @@ def _limbs(steer, crank, elbow_out, knee_out, pitch0, steer_point, steer_axis,
   return values, reachable, points
 
 
-_ARM_POINTS = (0, 1, 2, 3, 4, 5, 6)
-_NO_ARM_POINTS = (0, 3, 4, 5, 6)
+# Rows of `_limbs`' points and their names, with and without a handlebar.
+_POINT_ROWS = {True: (0, 1, 2, 3, 4, 5, 6), False: (0, 3, 4, 5, 6)}
+_POINT_NAMES = {grips: [side[5][k] for side in _SIDES for k in rows]
+                for grips, rows in _POINT_ROWS.items()}
 
 
 def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
@@ -621,11 +623,11 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
   joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
                 pelvis_transverse=q[2])
   joints.update(zip(_LIMB_JOINTS, values.tolist()))
-  rows = _ARM_POINTS if has_grips else _NO_ARM_POINTS
-  names = [side[5][k] for side in _SIDES for k in rows]
+  rows = _POINT_ROWS[has_grips]
   return Pose(joints=joints, pelvis_pos=p_pel, pelvis_quat=np.array(quat),
               reachable=bool(reachable),
-              points=_Points(names, lambda: points[:, rows].reshape(-1, 3)))
+              points=_Points(_POINT_NAMES[has_grips],
+                             lambda: points[:, rows].reshape(-1, 3)))
 
 
 def _shoulder_z(geo):
