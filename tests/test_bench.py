@@ -34,7 +34,7 @@ def test_bench_writes_table_idempotently(tmp_path):
   for name in bench.rider_bikes():
     row = [l for l in rider.splitlines() if l.startswith(f'| {name} |')]
     assert len(row) == 1, rider
-    assert row[0].split('|')[4].strip() == '5'  # substeps at 0.01 s / 2 ms
+    assert row[0].split('|')[4].strip() == '3'  # substeps at 0.01 s / (1/300 s)
 
 
 def test_bench_rollout_section(tmp_path):

@@ -96,9 +96,9 @@ def rider_bikes() -> List[str]:
 
 @contextlib.contextmanager
 def _timed_solve(totals: list):
-  """Adds the time of every `pose.solve` call made by the control layer to
-  totals[0] while active."""
-  solve = pose_lib.solve
+  """Adds the time of every `pose.joint_targets` call (the IK) made by the
+  control layer to totals[0] while active."""
+  solve = pose_lib.joint_targets
 
   def timed(*args, **kwargs):
     t0 = time.perf_counter()
@@ -106,11 +106,11 @@ def _timed_solve(totals: list):
       return solve(*args, **kwargs)
     finally:
       totals[0] += time.perf_counter() - t0
-  rider_control.pose_lib.solve = timed
+  rider_control.pose_lib.joint_targets = timed
   try:
     yield
   finally:
-    rider_control.pose_lib.solve = solve
+    rider_control.pose_lib.joint_targets = solve
 
 
 class _RiderBench:

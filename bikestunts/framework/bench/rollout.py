@@ -124,6 +124,8 @@ class _Layout:
     self.names = ctl._joint_names  # pylint: disable=protected-access
     self.ids = ctl._ctrl_ids  # pylint: disable=protected-access
     self.lead = ctl._velocity_lead  # pylint: disable=protected-access
+    self.lead_now = ctl._lead_now  # pylint: disable=protected-access
+    self.lead_prev = ctl._lead_prev  # pylint: disable=protected-access
     self.limit = actions_lib.HANDLEBAR_LIMIT
     lo, hi = task._actions[0].low, task._actions[0].high  # pylint: disable=protected-access
     self.rate_lo, self.rate_span = lo, hi - lo
@@ -143,8 +145,7 @@ def bare_episode(task, physics, gains: Sequence[float], seed: int, steps: int,
   m, d = physics.model.ptr, physics.data.ptr
   qpos, qvel, ctrl = d.qpos, d.qvel, d.ctrl
   qa, da, dt = lay.qa, lay.da, lay.dt
-  solve, replace, names, n = (pose_lib.solve, dataclasses.replace, lay.names,
-                              len(lay.names))
+  targets, b = pose_lib.joint_targets, lay.base
   w = np.zeros(3)
   handlebar, crank_ref, previous, seg = 0.0, None, None, 0
   desired = schedule[0][1]
@@ -169,12 +170,12 @@ def bare_episode(task, physics, gains: Sequence[float], seed: int, steps: int,
                                        * lay.radius)) * lay.scale
     ref = (crank if crank_ref is None else crank_ref) + omega * dt
     crank_ref = min(max(ref, crank - lay.max_lead), crank + lay.max_lead)
-    pose = solve(lay.bike, lay.rider,
-                 replace(lay.base, steer=handlebar, crank=crank_ref))
-    q = np.fromiter((pose.joints[j] for j in names), float, n)
-    vel = 0.0 if previous is None else (q - previous) / dt
+    q = targets(lay.bike, lay.rider, pose_lib.PoseTarget(
+        b.pelvis + 0.0, b.torso + 0.0, b.pelvis_pitch, handlebar, crank_ref,
+        b.elbow_out, b.knee_out, b.foot_pitch))
+    ctrl[lay.ids] = q if previous is None else (lay.lead_now * q
+                                                - lay.lead_prev * previous)
     previous = q
-    ctrl[lay.ids] = q + lay.lead * vel
     mujoco.mj_step(m, d, lay.nsub)
   return steps
 
@@ -349,12 +350,11 @@ def batch_generation(task, physics, gains: np.ndarray, seed: int, steps: int,
     ref = (crank if crank_ref is None else crank_ref) + omega * dt
     crank_ref = np.clip(ref, crank - lay.max_lead, crank + lay.max_lead)
     for i in range(nsim):  # the serial part: IK per simulation
-      pose = pose_lib.solve(lay.bike, lay.rider, dataclasses.replace(
+      q[i] = pose_lib.joint_targets(lay.bike, lay.rider, dataclasses.replace(
           lay.base, steer=float(handlebar[i]), crank=float(crank_ref[i])))
-      q[i] = [pose.joints[j] for j in names]
-    vel = 0.0 if previous is None else (q - previous) / dt
+    ctrl[:, lay.ids] = q if previous is None else (lay.lead_now * q
+                                                   - lay.lead_prev * previous)
     previous = q.copy()
-    ctrl[:, lay.ids] = q + lay.lead * vel
     batch.step(nstep=lay.nsub)
   return nsim * steps
 

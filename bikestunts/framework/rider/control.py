@@ -117,7 +117,6 @@ class RiderControl:
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
-    self.last_pose: Optional[pose_lib.Pose] = None
 
   def reset(self) -> None:
     """Forgets the previous targets (call after moving the state by hand)."""
@@ -162,13 +161,12 @@ class RiderControl:
         self.crank_target(command.wheel_speed), d.elbow_out, d.knee_out,
         d.foot_pitch)
 
-  def apply(self, command: Command) -> pose_lib.Pose:
+  def apply(self, command: Command) -> None:
     """Writes servo targets, brakes and the seat weld for one control step."""
     physics = self.physics
-    pose = pose_lib.solve(self.bike_geometry, self.rider_geometry,
-                          self.target(command))
-    # solve lists the joints in one fixed order, that of _joint_names.
-    q = np.fromiter(pose.joints.values(), float, len(self._joint_names))
+    # In solve's one fixed joint order, that of _joint_names.
+    q = pose_lib.joint_targets(self.bike_geometry, self.rider_geometry,
+                               self.target(command))
     pedalling = self._crank_ref is not None
     if self._previous is None or not pedalling:
       self._d.ctrl[self._ctrl] = q
@@ -184,8 +182,6 @@ class RiderControl:
       self._brakes = brakes
     if command.seated is not None:
       physics.data.eq_active[self._seat_weld] = int(command.seated)
-    self.last_pose = pose
-    return pose
 
   def step(self, command: Command) -> None:
     """Applies a command and advances the physics by one control period."""

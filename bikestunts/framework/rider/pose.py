@@ -600,9 +600,10 @@ _POINT_NAMES = {grips: [side[5][k] for side in _SIDES for k in rows]
                 for grips, rows in _POINT_ROWS.items()}
 
 
-def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
-          target: PoseTarget) -> Pose:
-  """Joint targets that put hands on grips and feet on pedals."""
+def _solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
+           target: PoseTarget):
+  """The solve: (pelvis position, pelvis joints, `_limbs`' values,
+  reachable, points, pelvis quaternion, has grips)."""
   # Python floats throughout: numpy scalars would make every operation slow.
   p_pel = np.asarray(target.pelvis, float)
   lumbar, shoulder_offset, hip_offset, ball, thigh, shank, upper_arm, l2 = (
@@ -620,6 +621,25 @@ def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
       ball, thigh, shank, upper_arm, l2, float(_ANKLE_RANGE[0]),
       float(_ANKLE_RANGE[1]),
       _SGN, _ARM_SIGNS, _LEG_SIGNS)
+  return p_pel, q, values, reachable, points, quat, has_grips
+
+
+def joint_targets(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
+                  target: PoseTarget) -> np.ndarray:
+  """`solve(...).joints`' values as one array, in the same order (the
+  control layer's hot path: no `Pose` is built)."""
+  _, q, values, _, _, _, _ = _solve(bike, geo, target)
+  out = np.empty(len(values) + 3)
+  out[:3] = q
+  out[3:] = values
+  return out
+
+
+def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
+          target: PoseTarget) -> Pose:
+  """Joint targets that put hands on grips and feet on pedals."""
+  p_pel, q, values, reachable, points, quat, has_grips = _solve(bike, geo,
+                                                                target)
   joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
                 pelvis_transverse=q[2])
   joints.update(zip(_LIMB_JOINTS, values.tolist()))
