@@ -80,6 +80,13 @@ class RiderControl:
     self.default = pose_lib.default_target(self.bike_geometry,
                                            self.rider_geometry)
     self.has_handlebar = not scene.bike.is_unicycle
+    d = self.default  # as floats for apply()
+    self._default = (*(float(x) for x in d.pelvis),
+                     *(float(x) for x in d.torso), float(d.pelvis_pitch),
+                     float(d.elbow_out), float(d.knee_out), float(d.foot_pitch))
+    self._ik_constants = pose_lib.ik_constants(self.bike_geometry,
+                                               self.rider_geometry)
+    self._points = np.empty((2, 7, 3))  # the IK's limb points (unused here)
     model = physics.model
     names = list(scene.rider_pose.joints)  # solve's order, every call
     self._joint_names = names
@@ -164,9 +171,18 @@ class RiderControl:
   def apply(self, command: Command) -> None:
     """Writes servo targets, brakes and the seat weld for one control step."""
     physics = self.physics
-    # In solve's one fixed joint order, that of _joint_names.
-    q = pose_lib.joint_targets(self.bike_geometry, self.rider_geometry,
-                               self.target(command))
+    # `target(command)` on floats, solved in solve's one fixed joint order
+    # (that of _joint_names).
+    px, py, pz = command.pelvis
+    phi, psi, chi = command.torso
+    dx, dy, dz, dphi, dpsi, dchi, pitch, elbow, knee, foot = self._default
+    q = np.empty(len(self._joint_names))
+    pose_lib.solve_into(
+        self._ik_constants, dx + px, dy + py, dz + pz, dphi + phi,
+        dpsi + psi, dchi + chi, pitch,
+        command.handlebar if self.has_handlebar else 0.0,
+        self.crank_target(command.wheel_speed), elbow, knee, foot, q,
+        self._points)
     pedalling = self._crank_ref is not None
     if self._previous is None or not pedalling:
       self._d.ctrl[self._ctrl] = q

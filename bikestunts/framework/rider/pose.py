@@ -112,6 +112,7 @@ def _clip(x, lo, hi):
   return lo if x < lo else hi if x > hi else x
 
 
+@_jit
 def _mul(m, v):
   """Matrix (columns) times vector."""
   x, y, z = m
@@ -120,6 +121,7 @@ def _mul(m, v):
           x[2] * v[0] + y[2] * v[1] + z[2] * v[2])
 
 
+@_jit
 def _matmul(a, b):
   """Product of two matrices given by columns."""
   return (_mul(a, b[0]), _mul(a, b[1]), _mul(a, b[2]))
@@ -137,18 +139,21 @@ def _rotate(axis, angle, v):
           vz + s * kz + c1 * (ax * ky - ay * kx))
 
 
+@_jit
 def _ry_cols(a):
   """Ry(a) as columns."""
   c, s = math.cos(a), math.sin(a)
   return ((c, 0.0, -s), (0.0, 1.0, 0.0), (s, 0.0, c))
 
 
+@_jit
 def _rx_cols(a):
   """Rx(a) as columns."""
   c, s = math.cos(a), math.sin(a)
   return ((1.0, 0.0, 0.0), (0.0, c, s), (0.0, -s, c))
 
 
+@_jit
 def _rz_cols(a):
   """Rz(a) as columns."""
   c, s = math.cos(a), math.sin(a)
@@ -488,66 +493,91 @@ def _leg_chain(hip, pedal, plane, ball, thigh, shank, foot_pitch):
   return r_th, kn, ank, knee, ankle, ok
 
 
-@functools.lru_cache(maxsize=64)
-def _trunk(lumbar, shoulder_offset, hip_offset, pelvis, torso, pelvis_pitch):
-  """The pelvis and torso part of a solve, for hashable float tuples.
-
-  Returns (pelvis rotation, torso rotation, the three pelvis joint angles,
-  (left, right) shoulders, (left, right) hips, pelvis quaternion). It
-  depends only on the pelvis and torso targets, which most tasks hold
-  still, so it is cached (same inputs, same floats).
-  """
-  r_pel = _ry_cols(pelvis_pitch)
-  phi, psi, chi = torso
-  r_torso = _matmul(_matmul(_ry_cols(phi), _rx_cols(psi)), _rz_cols(chi))
-  p_torso = _add(pelvis, _mul(r_pel, lumbar))
-  sx, sy, sz = shoulder_offset
-  hx, hy, hz = hip_offset
-  shoulders = tuple(_add(p_torso, _mul(r_torso, (sx, sgn * sy, sz)))
-                    for sgn in (1.0, -1.0))
-  hips = tuple(_add(pelvis, _mul(r_pel, (hx, sgn * hy, hz)))
-               for sgn in (1.0, -1.0))
-  quat = tuple(_quat(r_pel).tolist())
-  return (r_pel, r_torso, relative_joints(r_pel, r_torso, _PELVIS_SIGNS),
-          shoulders, hips, quat)
-
-
-# Per side (left, right): the y sign and the hinge signs of shoulder and hip.
-_SGN = tuple(float(side[1]) for side in _SIDES)
-_ARM_SIGNS = tuple(tuple(float(x) for x in side[2]) for side in _SIDES)
-_LEG_SIGNS = tuple(tuple(float(x) for x in side[3]) for side in _SIDES)
-# The limb joints in the order `_limbs` returns them (left side, then right).
+# The limb joints in the order `solve_into` returns them (left side, then right).
 _LIMB_JOINTS = tuple(n for side in _SIDES for n in side[4])
+# Rows of `solve_into`'s points and their names, with and without a handlebar.
+_POINT_ROWS = {True: (0, 1, 2, 3, 4, 5, 6), False: (0, 3, 4, 5, 6)}
+_POINT_NAMES = {grips: [side[5][k] for side in _SIDES for k in rows]
+                for grips, rows in _POINT_ROWS.items()}
+# Layout of `ik_constants` (offsets into the array).
+_C_STEER_POINT, _C_STEER_AXIS, _C_GRIP, _C_AXLE = 0, 3, 6, 9
+_C_CRANK, _C_PEDAL_OFFSET, _C_HAS_GRIPS, _C_ON_FORK = 12, 13, 14, 15
+_C_LUMBAR, _C_SHOULDER, _C_HIP, _C_BALL = 16, 19, 22, 25
+_C_THIGH, _C_SHANK, _C_UPPER_ARM, _C_FOREARM = 28, 29, 30, 31
+_C_ANKLE, _C_PELVIS_SIGNS, _C_SIDES = 32, 34, 37  # sides: 2 x (sgn, arm 3, leg 3)
+_C_SIZE = _C_SIDES + 14
+
+
+def ik_constants(bike: BikeGeometry, geo: rider_lib.RiderGeometry
+                 ) -> np.ndarray:
+  """What `solve_into` needs of the cycle, the rider and the joint axes, as one
+  array (one argument for the compiled code; make it once per scene)."""
+  point, axis, grip, axle, length, offset = bike._floats
+  lumbar, shoulder, hip, ball, thigh, shank, upper_arm, forearm = (
+      geo.ik_floats)
+  sides = []
+  for side in _SIDES:
+    sides += [side[1], *side[2], *side[3]]
+  c = np.array([*point, *axis, *(grip or (0.0, 0.0, 0.0)), *axle, length,
+                offset, grip is not None, bool(bike.crank_on_fork), *lumbar,
+                *shoulder, *hip, *ball, thigh, shank, upper_arm, forearm,
+                *_ANKLE_RANGE, *_PELVIS_SIGNS, *sides], float)
+  assert len(c) == _C_SIZE
+  return c
 
 
 @_jit
-def _limbs(steer, crank, elbow_out, knee_out, pitch0, steer_point, steer_axis,
-           grip, has_grips, axle, crank_length, pedal_offset, crank_on_fork,
-           r_pel, r_torso, shoulders, hips, ball, thigh, shank, upper_arm, l2,
-           lo, hi, sgns, arm_signs, leg_signs):  # pylint: disable=too-many-arguments
-  """Arms and legs of a solve (compiled).
+def _v3(c, k):
+  return (c[k], c[k + 1], c[k + 2])
 
-  Returns (the 13 limb joint angles of each side, left then right, in
-  `_LIMB_JOINTS` order; reachable; points[side, k] for k = shoulder, elbow,
-  grip, hip, knee, ankle, pedal, elbow and grip NaN without a handlebar).
+
+@_jit
+def solve_into(c, px, py, pz, phi, psi, chi, pelvis_pitch, steer, crank, elbow_out,
+        knee_out, pitch0, out, points):  # pylint: disable=too-many-arguments
+  """The whole solve, compiled, on floats (c: `ik_constants`; then the
+  `PoseTarget` fields, pelvis and torso as three floats each): joint
+  targets into out (29: the pelvis's 3,
+  then the 13 limb joints of each side, left then right, in `_LIMB_JOINTS`
+  order) and points[side, k] (k = shoulder, elbow, grip, hip, knee, ankle,
+  pedal; elbow and grip NaN without a handlebar). Returns reachable.
   """
-  c, axis = steer_point, steer_axis
-  gx, gy, gz = grip
-  grips = (_add(c, _rotate(axis, steer, _sub((gx, gy, gz), c))),
-           _add(c, _rotate(axis, steer, _sub((gx, -gy, gz), c))))
-  arm = (crank_length * math.cos(crank), 0.0,
-         crank_length * -math.sin(crank))  # right pedal
-  right = _add(_add(axle, arm), (0.0, -pedal_offset, 0.0))
-  left = _add(_sub(axle, arm), (0.0, pedal_offset, 0.0))
-  if crank_on_fork:
-    left = _add(c, _rotate(axis, steer, _sub(left, c)))
-    right = _add(c, _rotate(axis, steer, _sub(right, c)))
+  # ---- trunk: the pelvis pitched forward, the torso turned on it.
+  pelvis = (px, py, pz)
+  r_pel = _ry_cols(pelvis_pitch)
+  r_torso = _matmul(_matmul(_ry_cols(phi), _rx_cols(psi)), _rz_cols(chi))
+  p_torso = _add(pelvis, _mul(r_pel, _v3(c, _C_LUMBAR)))
+  sx, sy, sz = _v3(c, _C_SHOULDER)
+  hx, hy, hz = _v3(c, _C_HIP)
+  shoulders = (_add(p_torso, _mul(r_torso, (sx, 1.0 * sy, sz))),
+               _add(p_torso, _mul(r_torso, (sx, -1.0 * sy, sz))))
+  hips = (_add(pelvis, _mul(r_pel, (hx, 1.0 * hy, hz))),
+          _add(pelvis, _mul(r_pel, (hx, -1.0 * hy, hz))))
+  q0, q1, q2 = relative_joints(r_pel, r_torso, _v3(c, _C_PELVIS_SIGNS))
+  out[0], out[1], out[2] = q0, q1, q2
+  # ---- where the hands and feet go.
+  point, axis = _v3(c, _C_STEER_POINT), _v3(c, _C_STEER_AXIS)
+  gx, gy, gz = _v3(c, _C_GRIP)
+  grips = (_add(point, _rotate(axis, steer, _sub((gx, gy, gz), point))),
+           _add(point, _rotate(axis, steer, _sub((gx, -gy, gz), point))))
+  axle, length, offset = _v3(c, _C_AXLE), c[_C_CRANK], c[_C_PEDAL_OFFSET]
+  arm = (length * math.cos(crank), 0.0, length * -math.sin(crank))  # right
+  right = _add(_add(axle, arm), (0.0, -offset, 0.0))
+  left = _add(_sub(axle, arm), (0.0, offset, 0.0))
+  if c[_C_ON_FORK] != 0.0:
+    left = _add(point, _rotate(axis, steer, _sub(left, point)))
+    right = _add(point, _rotate(axis, steer, _sub(right, point)))
   pedals = (left, right)
-  values = np.empty(26)
-  points = np.full((2, 7, 3), np.nan)
+  has_grips = c[_C_HAS_GRIPS] != 0.0
+  ball = _v3(c, _C_BALL)
+  thigh, shank = c[_C_THIGH], c[_C_SHANK]
+  upper_arm, l2 = c[_C_UPPER_ARM], c[_C_FOREARM]
+  lo, hi = c[_C_ANKLE], c[_C_ANKLE + 1]
+  points[:] = np.nan
   reachable = True
   for k in range(2):
-    sgn = sgns[k]
+    base = _C_SIDES + 7 * k
+    sgn = c[base]
+    arm_signs, leg_signs = _v3(c, base + 1), _v3(c, base + 4)
     # ---- arm: scapula fixed at 0, wrist straight.
     shoulder = shoulders[k]
     q = (0.0, 0.0, 0.0)
@@ -561,7 +591,7 @@ def _limbs(steer, crank, elbow_out, knee_out, pitch0, steer_point, steer_axis,
       f = _direction(elbow, grip_k) if ok else u
       r_ua = _limb_frame(u, f, 1.0, r_torso[0])
       e = math.atan2(_dot(f, r_ua[0]), -_dot(f, r_ua[2]))
-      q = relative_joints(r_torso, r_ua, arm_signs[k])
+      q = relative_joints(r_torso, r_ua, arm_signs)
       points[k, 1] = elbow
       points[k, 2] = _add(elbow, _scale(l2, f))
     # ---- leg: the foot keeps its pitch in the leg plane, or pitches further
@@ -578,73 +608,71 @@ def _limbs(steer, crank, elbow_out, knee_out, pitch0, steer_point, steer_axis,
       pitch += excess
       chain = _leg_chain(hip, pedal, plane, ball, thigh, shank, pitch)
     r_th, kn, ank, knee, ankle, ok = chain
-    q_hip = relative_joints(r_pel, r_th, leg_signs[k])
+    q_hip = relative_joints(r_pel, r_th, leg_signs)
     reachable = reachable and ok
-    j = 13 * k
-    values[j:j + 4] = 0.0
-    values[j + 4], values[j + 5], values[j + 6], values[j + 7] = (
-        q[0], q[1], q[2], e)
-    values[j + 8], values[j + 9], values[j + 10] = q_hip
-    values[j + 11], values[j + 12] = kn, ank
+    j = 3 + 13 * k
+    out[j:j + 4] = 0.0
+    out[j + 4], out[j + 5], out[j + 6], out[j + 7] = q[0], q[1], q[2], e
+    out[j + 8], out[j + 9], out[j + 10] = q_hip
+    out[j + 11], out[j + 12] = kn, ank
     points[k, 0] = shoulder
     points[k, 3] = hip
     points[k, 4] = knee
     points[k, 5] = ankle
     points[k, 6] = pedal
-  return values, reachable, points
-
-
-# Rows of `_limbs`' points and their names, with and without a handlebar.
-_POINT_ROWS = {True: (0, 1, 2, 3, 4, 5, 6), False: (0, 3, 4, 5, 6)}
-_POINT_NAMES = {grips: [side[5][k] for side in _SIDES for k in rows]
-                for grips, rows in _POINT_ROWS.items()}
-
-
-def _solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
-           target: PoseTarget):
-  """The solve: (pelvis position, pelvis joints, `_limbs`' values,
-  reachable, points, pelvis quaternion, has grips)."""
-  # Python floats throughout: numpy scalars would make every operation slow.
-  p_pel = np.asarray(target.pelvis, float)
-  lumbar, shoulder_offset, hip_offset, ball, thigh, shank, upper_arm, l2 = (
-      geo.ik_floats)
-  r_pel, r_torso, q, shoulders, hips, quat = _trunk(
-      lumbar, shoulder_offset, hip_offset, _vec(p_pel), _vec(target.torso),
-      float(target.pelvis_pitch))
-  point, axis, grip, axle, length, offset = bike._floats
-  has_grips = grip is not None
-  values, reachable, points = _limbs(
-      float(target.steer), float(target.crank), float(target.elbow_out),
-      float(target.knee_out), float(target.foot_pitch), point, axis,
-      grip if has_grips else (0.0, 0.0, 0.0), has_grips, axle, length,
-      offset, bool(bike.crank_on_fork), r_pel, r_torso, shoulders, hips,
-      ball, thigh, shank, upper_arm, l2, float(_ANKLE_RANGE[0]),
-      float(_ANKLE_RANGE[1]),
-      _SGN, _ARM_SIGNS, _LEG_SIGNS)
-  return p_pel, q, values, reachable, points, quat, has_grips
+  return reachable
 
 
 def joint_targets(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
-                  target: PoseTarget) -> np.ndarray:
+                  target: PoseTarget, constants: Optional[np.ndarray] = None,
+                  out: Optional[np.ndarray] = None,
+                  points: Optional[np.ndarray] = None) -> np.ndarray:
   """`solve(...).joints`' values as one array, in the same order (the
-  control layer's hot path: no `Pose` is built)."""
-  _, q, values, _, _, _, _ = _solve(bike, geo, target)
-  out = np.empty(len(values) + 3)
-  out[:3] = q
-  out[3:] = values
+  control layer's hot path: no `Pose` is built).
+
+  Args:
+    bike: The cycle's geometry.
+    geo: The rider's geometry.
+    target: The pose target.
+    constants: `ik_constants(bike, geo)`, if the caller keeps it.
+    out: A float array of 29 to write into (a new one if None).
+    points: A (2, 7, 3) array for the limb points (scratch if None).
+  """
+  if constants is None:
+    constants = ik_constants(bike, geo)
+  if out is None:
+    out = np.empty(3 + len(_LIMB_JOINTS))
+  if points is None:
+    points = np.empty((2, 7, 3))
+  px, py, pz = _vec(target.pelvis)
+  phi, psi, chi = _vec(target.torso)
+  solve_into(constants, px, py, pz, phi, psi, chi, float(target.pelvis_pitch),
+      float(target.steer), float(target.crank), float(target.elbow_out),
+      float(target.knee_out), float(target.foot_pitch), out, points)
   return out
 
 
 def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
           target: PoseTarget) -> Pose:
   """Joint targets that put hands on grips and feet on pedals."""
-  p_pel, q, values, reachable, points, quat, has_grips = _solve(bike, geo,
-                                                                target)
-  joints = dict(pelvis_sagittal=q[0], pelvis_coronal=q[1],
-                pelvis_transverse=q[2])
-  joints.update(zip(_LIMB_JOINTS, values.tolist()))
+  constants = ik_constants(bike, geo)
+  out, points = np.empty(3 + len(_LIMB_JOINTS)), np.empty((2, 7, 3))
+  px, py, pz = _vec(target.pelvis)
+  phi, psi, chi = _vec(target.torso)
+  reachable = solve_into(constants, px, py, pz, phi, psi, chi,
+                  float(target.pelvis_pitch), float(target.steer),
+                  float(target.crank), float(target.elbow_out),
+                  float(target.knee_out), float(target.foot_pitch), out,
+                  points)
+  values = out.tolist()
+  joints = dict(pelvis_sagittal=values[0], pelvis_coronal=values[1],
+                pelvis_transverse=values[2])
+  joints.update(zip(_LIMB_JOINTS, values[3:]))
+  has_grips = bike.grip_left is not None
   rows = _POINT_ROWS[has_grips]
-  return Pose(joints=joints, pelvis_pos=p_pel, pelvis_quat=np.array(quat),
+  return Pose(joints=joints,
+              pelvis_pos=np.asarray(target.pelvis, float),
+              pelvis_quat=_quat(_ry_cols(float(target.pelvis_pitch))),
               reachable=bool(reachable),
               points=_Points(_POINT_NAMES[has_grips],
                              lambda: points[:, rows].reshape(-1, 3)))
