@@ -416,6 +416,7 @@ class BikeTask(base.Task):
       self.context.desired[name] = value
 
   def _measure(self, physics) -> Dict[str, float]:
+    self.context.step_cache.clear()  # a new step: nothing measured yet
     return {s.name: s.fn(physics, self.context) for s in self._needed}
 
   def action_spec(self, physics) -> specs.BoundedArray:

@@ -32,9 +32,14 @@ class Context:
     pelvis0: Pelvis position in the bicycle frame at the episode's start
       (the default riding pose).
     torso0: Torso orientation angles (R = Ry(φ) Rx(ψ) Rz(χ)) at the start.
+    step_cache: This control step's shared measurements (pelvis position,
+      torso angles and rates), so that each is made once.
   """
   time: float = 0.0
   desired: Dict[str, float] = dataclasses.field(default_factory=dict)
+  # Measurements several states share, made once per control step (cleared
+  # by the task before it measures the states).
+  step_cache: Dict[str, np.ndarray] = dataclasses.field(default_factory=dict)
   pelvis0: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
   torso0: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
 
@@ -58,34 +63,52 @@ class State:
 
 
 def _frame_rotation(physics) -> np.ndarray:
-  return physics.named.data.xmat[P + 'frame'].reshape(3, 3)
+  return physics.frame_xmat()
 
 
 def pelvis_position(physics) -> np.ndarray:
   """Pelvis position in the bicycle frame."""
+  d = physics.data.ptr
   rot = _frame_rotation(physics)
-  rel = physics.named.data.xpos[R + 'pelvis'] - physics.named.data.xpos[
-      P + 'frame']
+  rel = (d.xpos[physics.body_id(R + 'pelvis')]
+         - d.xpos[physics.body_id(P + 'frame')])
   return rot.T @ rel
 
 
+def _cached(ctx: Context, key: str, fn, physics) -> np.ndarray:
+  """fn(physics), made once per control step (ctx.step_cache)."""
+  value = ctx.step_cache.get(key)
+  if value is None:
+    value = ctx.step_cache[key] = fn(physics)
+  return value
+
+
 def _pelvis_offset(physics, ctx: Context) -> np.ndarray:
-  return pelvis_position(physics) - ctx.pelvis0
+  return _cached(ctx, 'pelvis', pelvis_position, physics) - ctx.pelvis0
 
 
 def torso_angles(physics) -> np.ndarray:
   """Torso orientation in the bicycle frame as (φ, ψ, χ), R = Ry Rx Rz."""
   # Rows of a transposed xmat are the body's axes in world coordinates.
-  torso = physics.named.data.xmat[R + 'torso'].reshape(3, 3)
-  return np.array(pose_lib.relative_joints(_frame_rotation(physics).T,
-                                           torso.T))
+  d = physics.data.ptr
+  torso = d.xmat[physics.body_id(R + 'torso')].reshape(3, 3)
+  frame = _frame_rotation(physics)
+  return np.array(pose_lib.relative_joints(
+      tuple(map(tuple, frame.T.tolist())), tuple(map(tuple, torso.T.tolist()))))
 
 
-def _torso_rates(physics) -> np.ndarray:
+def _torso(physics, ctx: Context) -> np.ndarray:
+  return _cached(ctx, 'torso', torso_angles, physics)
+
+
+def _torso_rates(physics, ctx: Optional[Context] = None) -> np.ndarray:
   """Torso angular velocity relative to the frame, in frame axes (y, x, z)."""
+  if ctx is not None:
+    return _cached(ctx, 'torso_rates', _torso_rates, physics)
+  d = physics.data.ptr
   rot = _frame_rotation(physics)
-  w = (physics.named.data.cvel[R + 'torso'][:3]
-       - physics.named.data.cvel[P + 'frame'][:3])
+  w = (d.cvel[physics.body_id(R + 'torso')][:3]
+       - d.cvel[physics.body_id(P + 'frame')][:3])
   local = rot.T @ w
   return np.array([local[1], local[0], local[2]])
 
@@ -133,19 +156,19 @@ _STATES = [
           lambda p, c: _pelvis_offset(p, c)[2], needs_rider=True, scale=0.1),
     State('torso_sagittal', 'φ', 'torso orientation in the sagittal plane '
           '(> 0 bent forward)', 'rad',
-          lambda p, c: torso_angles(p)[0] - c.torso0[0], needs_rider=True, scale=0.3),
+          lambda p, c: _torso(p, c)[0] - c.torso0[0], needs_rider=True, scale=0.3),
     State('torso_coronal', 'ψ', 'torso orientation in the coronal plane '
           '(> 0 leaning right)', 'rad',
-          lambda p, c: torso_angles(p)[1] - c.torso0[1], needs_rider=True, scale=0.3),
+          lambda p, c: _torso(p, c)[1] - c.torso0[1], needs_rider=True, scale=0.3),
     State('torso_transverse', 'χ', 'torso orientation in the transverse '
           'plane (> 0 twisted left)', 'rad',
-          lambda p, c: torso_angles(p)[2] - c.torso0[2], needs_rider=True, scale=0.3),
+          lambda p, c: _torso(p, c)[2] - c.torso0[2], needs_rider=True, scale=0.3),
     State('torso_sagittal_rate', 'φ̇', 'torso angular speed, sagittal plane',
-          'rad/s', lambda p, c: _torso_rates(p)[0], needs_rider=True, scale=1.0),
+          'rad/s', lambda p, c: _torso_rates(p, c)[0], needs_rider=True, scale=1.0),
     State('torso_coronal_rate', 'ψ̇', 'torso angular speed, coronal plane',
-          'rad/s', lambda p, c: _torso_rates(p)[1], needs_rider=True, scale=1.0),
+          'rad/s', lambda p, c: _torso_rates(p, c)[1], needs_rider=True, scale=1.0),
     State('torso_transverse_rate', 'χ̇', 'torso angular speed, transverse '
-          'plane', 'rad/s', lambda p, c: _torso_rates(p)[2], needs_rider=True, scale=1.0),
+          'plane', 'rad/s', lambda p, c: _torso_rates(p, c)[2], needs_rider=True, scale=1.0),
     State('handlebar_error', 'Δθ', 'actual minus desired handlebar angle',
           'rad', lambda p, c: p.steer_angle() - _desired(c, 'handlebar'),
           needs='steer', scale=0.1),

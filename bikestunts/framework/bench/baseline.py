@@ -97,14 +97,17 @@ def _requests(bikes: Sequence[str], rider_steps: int, rollouts: int,
               speed: float) -> List[dict]:
   cases = [dict(kind='rider', bike=b, steps=rider_steps, speed=speed)
            for b in bikes]
-  cases += [dict(kind='rollout', seed=s) for s in range(rollouts)]
+  for search in (True, False):
+    cases += [dict(kind='rollout', seed=s, search=search)
+              for s in range(rollouts)]
   return cases
 
 
 def _case_name(request: dict) -> str:
   if request['kind'] == 'rider':
     return f"rider: {request['bike']}"
-  return 'rollout: balance_steer'
+  return ('rollout: balance_steer, as the search runs it' if request['search']
+          else 'rollout: balance_steer, every outcome measured (eval)')
 
 
 def compare(ref: str, bikes: Sequence[str], rounds: int = 20,
@@ -173,7 +176,10 @@ def render_section(results: Dict[str, dict], ref: str, command: str) -> str:
       'rolling start, 100 control steps a segment.',
       '- rollout: one `rollout.run_episode` of the default task '
       '(balance_steer) with the hand PD policy of the rollout section, '
-      '1000 control steps.',
+      '1000 control steps; as the search runs it (this code measures the '
+      'stunt outcomes only if the task reads them, which balance_steer does '
+      'not; the baseline always measured them, its search too), and with '
+      'every outcome measured, as `bikestunts-eval` runs it.',
       '- speed-up: the median over segments of old time / new time, each '
       'pair timed back to back.',
       '- same result: whether both versions ended in the same state (rider: '

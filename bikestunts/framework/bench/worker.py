@@ -12,14 +12,18 @@ Protocol: one JSON request per stdin line, one JSON reply per stdout line.
 * ``{"kind": "rider", "bike": "road", "steps": 100, "speed": 4.0}``: one
   segment of `steps` control steps of bike + rider from the rolling start
   (`RiderControl.step` with handlebar 0 and the driven wheel at `speed`).
-* ``{"kind": "rollout", "seed": 0}``: one `rollout.run_episode` of the
-  default train task with the hand PD policy.
+* ``{"kind": "rollout", "seed": 0, "search": true}``: one
+  `rollout.run_episode` of the default train task with the hand PD policy;
+  with ``search``, as the search runs it (stunt outcomes only if the task
+  reads them, where the code has that option; older code always measured
+  them all, as its search did).
 
 Each reply has ``seconds`` (wall time of the timed work), ``steps`` and a
 ``check`` value (the final state's sum, or the episode's return) that shows
 whether the two versions computed the same thing.
 """
 
+import inspect
 import json
 import os
 import sys
@@ -65,8 +69,12 @@ def _rollout(cache, request):
     rollout.run_episode(task, physics, policy, 0)  # warm up (untimed)
     cache['rollout'] = (task, physics, policy)
   task, physics, policy = cache['rollout']
+  options = {}
+  if 'report_outcomes' in inspect.signature(rollout.run_episode).parameters:
+    options['report_outcomes'] = not request.get('search', False)
   t0 = time.perf_counter()
-  episode = rollout.run_episode(task, physics, policy, int(request['seed']))
+  episode = rollout.run_episode(task, physics, policy, int(request['seed']),
+                                **options)
   seconds = time.perf_counter() - t0
   return dict(seconds=seconds, steps=int(episode.steps),
               check=float(episode.ret),

@@ -73,6 +73,14 @@ class BikePhysics(mjcf.Physics):
   def _ray_geom(self) -> np.ndarray:
     return np.zeros(1, np.int32)  # mj_ray's hit geom out-argument
 
+  def body_id(self, name: str) -> int:
+    """The id of body `name` (full name, e.g. 'rider/pelvis'), looked up
+    once."""
+    ids = self.__dict__.setdefault('_body_ids', {})
+    if name not in ids:
+      ids[name] = self.model.name2id(name, 'body')
+    return ids[name]
+
   def has_joint(self, name: str) -> bool:
     """Whether the cycle has hinge `name` (e.g. 'steer', 'crank')."""
     return name in self._ix['dof']
@@ -140,7 +148,7 @@ class BikePhysics(mjcf.Physics):
   # ---- frame orientation -----------------------------------------------------
   def frame_xmat(self) -> np.ndarray:
     """Rotation matrix (3x3) of the bicycle frame in the world."""
-    return self.data.xmat[self._ix['frame']].reshape(3, 3)
+    return self.data.ptr.xmat[self._ix['frame']].reshape(3, 3)
 
   # roll, pitch and yaw read the raw row-major xmat (r[i, j] = x[3 i + j]):
   # they run every control step, and dm_control's wrapper costs µs a call.
@@ -168,7 +176,7 @@ class BikePhysics(mjcf.Physics):
   def frame_angular_velocity(self) -> np.ndarray:
     """World angular velocity of the frame, rad/s."""
     # cvel holds (angular, linear) about the subtree COM, in world axes.
-    return self.data.cvel[self._ix['frame'], :3].copy()
+    return self.data.ptr.cvel[self._ix['frame'], :3].copy()
 
   def roll_rate(self) -> float:
     """α̇: angular velocity about the horizontal heading axis, rad/s."""
@@ -191,17 +199,17 @@ class BikePhysics(mjcf.Physics):
     """Handlebar angle θ, rad; > 0 turns left (0 for a unicycle)."""
     if not self.has_joint('steer'):
       return 0.0
-    return float(self.data.qpos[self._ix['qpos']['steer']])
+    return float(self.data.ptr.qpos[self._ix['qpos']['steer']])
 
   def steer_rate(self) -> float:
     """Handlebar angular velocity, rad/s."""
     if not self.has_joint('steer'):
       return 0.0
-    return float(self.data.qvel[self._ix['dof']['steer']])
+    return float(self.data.ptr.qvel[self._ix['dof']['steer']])
 
   def wheel_spin(self, wheel: str) -> float:
     """Spin of a wheel relative to its parent body, rad/s (> 0 forward)."""
-    return float(self.data.qvel[self._ix['dof'][wheel]])
+    return float(self.data.ptr.qvel[self._ix['dof'][wheel]])
 
   def rear_wheel_speed(self) -> float:
     """v_r: rear wheel spin times its radius, m/s."""
@@ -213,7 +221,7 @@ class BikePhysics(mjcf.Physics):
 
   def crank_angle(self) -> float:
     """Crank angle, rad (0: right pedal forward)."""
-    return float(self.data.qpos[self._ix['qpos']['crank']])
+    return float(self.data.ptr.qpos[self._ix['qpos']['crank']])
 
   # ---- root ----------------------------------------------------------------
   def root_joint_id(self) -> int:
@@ -241,12 +249,12 @@ class BikePhysics(mjcf.Physics):
 
   def frame_position(self) -> np.ndarray:
     """World position of the frame origin (rear contact point at rest)."""
-    return self.data.xpos[self._ix['frame']].copy()
+    return self.data.ptr.xpos[self._ix['frame']].copy()
 
   # ---- drivetrain and brakes ----------------------------------------------
   def chain_engaged(self) -> bool:
     """Whether the crank is coupled to the driven wheel."""
-    return bool(self.data.eq_active[self._ix['chain']])
+    return bool(self.data.ptr.eq_active[self._ix['chain']])
 
   def set_chain(self, engaged: bool) -> None:
     """Engages (fixed gear) or releases (freewheel) the chain.
