@@ -242,7 +242,8 @@ def bench_loops(cfg: Mapping[str, Any], steps: int, seeds: Sequence[int],
 
       def framework(seed=seed, episode=episode):
         policy = HandPD(GAINS, obs_scales(task))
-        episode.append(rollout.run_episode(task, physics, policy, seed))
+        episode.append(rollout.run_episode(task, physics, policy, seed,
+                                           report_outcomes=False))
         return episode[-1].steps
       n, wall, cpu = _timed(framework)
       lengths.append(n)
