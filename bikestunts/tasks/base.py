@@ -463,7 +463,7 @@ class BikeTask(base.Task):
     self.steps += 1
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
-    data = physics.data.ptr  # mujoco.MjData: no dm_control wrapper per field
+    data = physics.raw_data  # mujoco.MjData: no dm_control wrapper per field
     if (not math.isfinite(data.qpos.sum() + data.qvel.sum())
         or data.warning.number[_WARNINGS].any()):
       self.diverged = True
@@ -502,7 +502,7 @@ class BikeTask(base.Task):
     pairs, listed from the physics if not given)."""
     term = self.spec.termination
     if contacts is None:
-      d = physics.data.ptr
+      d = physics.raw_data
       contacts = d.contact.geom[:d.ncon].tolist()
     if abs(physics.roll()) > term.max_roll:
       return True

@@ -134,7 +134,7 @@ class Outcomes:
       contacts: The (geom1, geom2) pairs of the active contacts, if the
         caller already listed them this step (`BikeTask.after_step` does).
     """
-    d = physics.data.ptr
+    d = physics.raw_data
     if contacts is None:
       contacts = d.contact.geom[:d.ncon].tolist()
     contact = dict.fromkeys(self._wheels, False)

@@ -68,7 +68,7 @@ def _frame_rotation(physics) -> np.ndarray:
 
 def pelvis_position(physics) -> np.ndarray:
   """Pelvis position in the bicycle frame."""
-  d = physics.data.ptr
+  d = physics.raw_data
   rot = _frame_rotation(physics)
   rel = (d.xpos[physics.body_id(R + 'pelvis')]
          - d.xpos[physics.body_id(P + 'frame')])
@@ -90,7 +90,7 @@ def _pelvis_offset(physics, ctx: Context) -> np.ndarray:
 def torso_angles(physics) -> np.ndarray:
   """Torso orientation in the bicycle frame as (φ, ψ, χ), R = Ry Rx Rz."""
   # Rows of a transposed xmat are the body's axes in world coordinates.
-  d = physics.data.ptr
+  d = physics.raw_data
   torso = d.xmat[physics.body_id(R + 'torso')].reshape(3, 3)
   frame = _frame_rotation(physics)
   return np.array(pose_lib.relative_joints(
@@ -105,7 +105,7 @@ def _torso_rates(physics, ctx: Optional[Context] = None) -> np.ndarray:
   """Torso angular velocity relative to the frame, in frame axes (y, x, z)."""
   if ctx is not None:
     return _cached(ctx, 'torso_rates', _torso_rates, physics)
-  d = physics.data.ptr
+  d = physics.raw_data
   rot = _frame_rotation(physics)
   w = (d.cvel[physics.body_id(R + 'torso')][:3]
        - d.cvel[physics.body_id(P + 'frame')][:3])

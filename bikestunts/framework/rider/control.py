@@ -15,6 +15,8 @@ import dataclasses
 import math
 from typing import Optional, Sequence
 
+from absl import logging
+from dm_control.rl import control
 import mujoco
 import numpy as np
 
@@ -219,11 +221,25 @@ class RiderControl:
     if self._plain_step:
       physics.step(nstep=self.substeps)  # other stepping schemes: as is
       return
-    with physics.check_invalid_state():
-      mujoco.mj_step2(m, d)
-      if self.substeps > 1:
-        mujoco.mj_step(m, d, self.substeps - 1)
-      mujoco.mj_step1(m, d)
+    # dm_control's check_invalid_state, without its context manager's cost:
+    # any new MuJoCo warning is an invalid state.
+    warnings = physics._warnings  # pylint: disable=protected-access
+    before = warnings.copy()
+    mujoco.mj_step2(m, d)
+    if self.substeps > 1:
+      mujoco.mj_step(m, d, self.substeps - 1)
+    mujoco.mj_step1(m, d)
+    if (warnings > before).any():
+      self._invalid_state(warnings > before)
+
+  def _invalid_state(self, new) -> None:
+    """Raises PhysicsError for the new warnings, as dm_control does (or logs
+    them inside `physics.suppress_physics_errors()`)."""
+    names = ', '.join(np.compress(new, list(mujoco.mjtWarning.__members__)))
+    message = f'Physics state is invalid. Warning(s) raised: {names}'
+    if self.physics._warnings_cause_exception:  # pylint: disable=protected-access
+      raise control.PhysicsError(message)
+    logging.warning(message)
 
   # ---- measurements ------------------------------------------------------
   def attachment_error(self) -> float:

@@ -37,6 +37,17 @@ class BikePhysics(mjcf.Physics):
     physics.scene = scene
     return physics
 
+  def _reload_from_data(self, data, *args, **kwargs):
+    super()._reload_from_data(data, *args, **kwargs)
+    for cached in ('raw_data', '_ix'):  # made from the old data
+      self.__dict__.pop(cached, None)
+
+  @functools.cached_property
+  def raw_data(self) -> mujoco.MjData:
+    """The `mujoco.MjData` behind `data` (read in the control loop: an
+    attribute, not dm_control's wrapper property, a few µs a step)."""
+    return self.data.ptr
+
   # ---- structure -----------------------------------------------------------
   @functools.cached_property
   def _ix(self) -> dict:
@@ -109,7 +120,7 @@ class BikePhysics(mjcf.Physics):
   def _tire_bottom(self, wheel: str) -> tuple:
     """`tire_bottom` as a tuple of floats (it runs every control step)."""
     g = self._ix['tire'][wheel]
-    d = self.data.ptr
+    d = self.raw_data
     hx, hy, hz = d.geom_xpos[g].tolist()
     xmat = d.geom_xmat[g].tolist()  # row-major: the axle is column 2
     ax, ay, az = xmat[2], xmat[5], xmat[8]
@@ -138,8 +149,8 @@ class BikePhysics(mjcf.Physics):
     x, y, z = self._tire_bottom(wheel)
     start = self._ray_start
     start[0], start[1] = x, y
-    start[2] = self.data.ptr.geom_xpos[self._ix['tire'][wheel], 2]
-    dist = mujoco.mj_ray(self.model.ptr, self.data.ptr, start, _DOWN,
+    start[2] = self.raw_data.geom_xpos[self._ix['tire'][wheel], 2]
+    dist = mujoco.mj_ray(self.model.ptr, self.raw_data, start, _DOWN,
                          _TERRAIN_GROUP, 1, -1, self._ray_geom)
     if dist < 0:
       return 10.0  # nothing below: far above the ground
@@ -148,23 +159,23 @@ class BikePhysics(mjcf.Physics):
   # ---- frame orientation -----------------------------------------------------
   def frame_xmat(self) -> np.ndarray:
     """Rotation matrix (3x3) of the bicycle frame in the world."""
-    return self.data.ptr.xmat[self._ix['frame']].reshape(3, 3)
+    return self.raw_data.xmat[self._ix['frame']].reshape(3, 3)
 
   # roll, pitch and yaw read the raw row-major xmat (r[i, j] = x[3 i + j]):
   # they run every control step, and dm_control's wrapper costs µs a call.
   def roll(self) -> float:
     """Roll (lean) angle α, rad; > 0 leaning right."""
-    r = self.data.ptr.xmat[self._ix['frame']]
+    r = self.raw_data.xmat[self._ix['frame']]
     return math.atan2(r[7], r[8])
 
   def pitch(self) -> float:
     """Pitch angle β, rad; > 0 nose up."""
-    r = self.data.ptr.xmat[self._ix['frame']]
+    r = self.raw_data.xmat[self._ix['frame']]
     return math.asin(min(max(float(r[6]), -1.0), 1.0))
 
   def yaw(self) -> float:
     """Heading γ, rad; > 0 turned left of +x."""
-    r = self.data.ptr.xmat[self._ix['frame']]
+    r = self.raw_data.xmat[self._ix['frame']]
     return math.atan2(r[3], r[0])
 
   def heading_axes(self) -> tuple[np.ndarray, np.ndarray]:
@@ -176,13 +187,13 @@ class BikePhysics(mjcf.Physics):
   def frame_angular_velocity(self) -> np.ndarray:
     """World angular velocity of the frame, rad/s."""
     # cvel holds (angular, linear) about the subtree COM, in world axes.
-    return self.data.ptr.cvel[self._ix['frame'], :3].copy()
+    return self.raw_data.cvel[self._ix['frame'], :3].copy()
 
   def roll_rate(self) -> float:
     """α̇: angular velocity about the horizontal heading axis, rad/s."""
     # Python floats (no temporary arrays): this runs every control step.
     g = self.yaw()
-    w = self.data.ptr.cvel[self._ix['frame']]
+    w = self.raw_data.cvel[self._ix['frame']]
     return float(w[0]) * math.cos(g) + float(w[1]) * math.sin(g)
 
   def pitch_rate(self) -> float:
@@ -199,17 +210,17 @@ class BikePhysics(mjcf.Physics):
     """Handlebar angle θ, rad; > 0 turns left (0 for a unicycle)."""
     if not self.has_joint('steer'):
       return 0.0
-    return float(self.data.ptr.qpos[self._ix['qpos']['steer']])
+    return float(self.raw_data.qpos[self._ix['qpos']['steer']])
 
   def steer_rate(self) -> float:
     """Handlebar angular velocity, rad/s."""
     if not self.has_joint('steer'):
       return 0.0
-    return float(self.data.ptr.qvel[self._ix['dof']['steer']])
+    return float(self.raw_data.qvel[self._ix['dof']['steer']])
 
   def wheel_spin(self, wheel: str) -> float:
     """Spin of a wheel relative to its parent body, rad/s (> 0 forward)."""
-    return float(self.data.ptr.qvel[self._ix['dof'][wheel]])
+    return float(self.raw_data.qvel[self._ix['dof'][wheel]])
 
   def rear_wheel_speed(self) -> float:
     """v_r: rear wheel spin times its radius, m/s."""
@@ -221,7 +232,7 @@ class BikePhysics(mjcf.Physics):
 
   def crank_angle(self) -> float:
     """Crank angle, rad (0: right pedal forward)."""
-    return float(self.data.ptr.qpos[self._ix['qpos']['crank']])
+    return float(self.raw_data.qpos[self._ix['qpos']['crank']])
 
   # ---- root ----------------------------------------------------------------
   def root_joint_id(self) -> int:
@@ -243,18 +254,18 @@ class BikePhysics(mjcf.Physics):
   def forward_speed(self) -> float:
     """Frame velocity along its horizontal heading, m/s."""
     g = self.yaw()
-    _, _, _, vx, vy, _ = self.data.ptr.cvel[self._ix['frame']].tolist()
+    _, _, _, vx, vy, _ = self.raw_data.cvel[self._ix['frame']].tolist()
     # cvel's linear part is at the subtree COM; fine for heading speed.
     return vx * math.cos(g) + vy * math.sin(g)
 
   def frame_position(self) -> np.ndarray:
     """World position of the frame origin (rear contact point at rest)."""
-    return self.data.ptr.xpos[self._ix['frame']].copy()
+    return self.raw_data.xpos[self._ix['frame']].copy()
 
   # ---- drivetrain and brakes ----------------------------------------------
   def chain_engaged(self) -> bool:
     """Whether the crank is coupled to the driven wheel."""
-    return bool(self.data.ptr.eq_active[self._ix['chain']])
+    return bool(self.raw_data.eq_active[self._ix['chain']])
 
   def set_chain(self, engaged: bool) -> None:
     """Engages (fixed gear) or releases (freewheel) the chain.
@@ -355,7 +366,7 @@ class BikePhysics(mjcf.Physics):
                        'about its hub)')
     # About the axle: the tire stays on the ground as it turns about it.
     tire = self._ix['tire']['rear_wheel' if pitch > 0 else 'front_wheel']
-    pivot = self.data.ptr.geom_xpos[tire].copy()
+    pivot = self.raw_data.geom_xpos[tire].copy()
     root = self.root_qpos()
     turn = np.array([math.cos(-pitch / 2), 0.0, math.sin(-pitch / 2), 0.0])
     rot = np.empty(9)
