@@ -1,10 +1,19 @@
-"""Fixed-topology MLP feedback policy (torch module, numpy fast path)."""
+"""Fixed-topology MLP feedback policy (torch module, numpy fast path).
+
+torch is imported when an MLP is first made (importing it costs ~1.4 s,
+which every run and every worker process would otherwise pay).
+"""
 
 import numpy as np
-import torch
-from torch import nn
 
 from bikestunts.policies import base
+
+
+def _torch():
+  """(torch, torch.nn), imported on first use."""
+  import torch  # pylint: disable=g-import-not-at-top
+  from torch import nn  # pylint: disable=g-import-not-at-top
+  return torch, nn
 
 
 @base.register('mlp')
@@ -24,6 +33,7 @@ class MLPPolicy(base.FixedSizePolicy):
     self.num_obs = int(num_obs)
     self.num_actions = int(num_actions)
     self.hidden = tuple(int(h) for h in hidden)
+    torch, nn = _torch()
     sizes = (self.num_obs,) + self.hidden + (self.num_actions,)
     layers = []
     gen_state = torch.random.get_rng_state()
@@ -46,6 +56,7 @@ class MLPPolicy(base.FixedSizePolicy):
 
   def sync(self):
     """Refreshes the numpy weights used by act() from `self.net`."""
+    _, nn = _torch()
     linears = [m for m in self.net if isinstance(m, nn.Linear)]
     self._layers = [(m.weight.detach().numpy().copy(),
                      m.bias.detach().numpy().copy()) for m in linears]
@@ -55,12 +66,14 @@ class MLPPolicy(base.FixedSizePolicy):
     return sum(p.numel() for p in self.net.parameters())
 
   def get_params(self):
+    _, nn = _torch()
     return nn.utils.parameters_to_vector(self.net.parameters()).numpy().copy()
 
   def set_params(self, theta):
     theta = np.asarray(theta, dtype=np.float64)
     if theta.shape != (self.num_params,):
       raise ValueError(f'expected {self.num_params} params, got {theta.shape}')
+    torch, nn = _torch()
     nn.utils.vector_to_parameters(torch.from_numpy(theta.copy()),
                                   self.net.parameters())
     self.sync()
