@@ -87,7 +87,7 @@ def test_critical_speeds():
 
 
 def test_everyday_settings_keep_the_benchmark_modes():
-  """The 2 ms timestep and default contacts that riders and tasks use."""
+  """The default timestep (1/300 s) and contacts that riders and tasks use."""
   for v in SPEEDS:
     sim = validation.simulated_modes(v, strict=False)
     ref = oracle_modes(v)

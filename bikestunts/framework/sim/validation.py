@@ -16,6 +16,7 @@ from typing import Callable, Dict, List, Optional, Sequence
 import mujoco
 import numpy as np
 
+from bikestunts.framework.sim import bicycle as bicycle_lib
 from bikestunts.framework.sim import linearize
 from bikestunts.framework.sim import physics as physics_lib
 from bikestunts.framework.sim import scene as scene_lib
@@ -240,7 +241,9 @@ def report(docs_dir: str) -> str:
     worst = max(max(r['err'].values()) for r in rows)
     label = (f'benchmark-grade contacts, timestep {STRICT_TIMESTEP * 1e3:g} ms,'
              f' solref {STRICT_SOLREF}' if strict else
-             'everyday contacts (bike config defaults), timestep 2 ms')
+             'everyday contacts (bike config defaults), timestep '
+             f'{scene_lib.SimOptions().timestep * 1e3:.4g} ms, solref '
+             f'{tuple(bicycle_lib.Contact().solref)}')
     lines += [f'### {label}', '',
               '| v (m/s) | weave (sim) | weave (benchmark) | capsize (sim) | '
               'capsize (benchmark) | castering (sim) | castering (benchmark) '
@@ -338,10 +341,18 @@ What we measured:
   and within 0.25% away from the capsize root's zero crossing at 6 m/s
   (first table); damping 300 leaves castering 10% fast at 10 m/s.
 * Damping × timestep must stay below about 1.5 or the contact goes unstable.
-  At the everyday 2 ms timestep the bike configs use (−2·10⁴, −700): weave
-  and castering stay within 1%, capsize within 2% except near its zero
-  crossing at 6 m/s (absolute error 0.003/s), and both critical speeds
-  within 0.3% (second table).
+  At the everyday 1/300 s timestep (3 physics steps per 10 ms control
+  step) the bike configs use (−2·10⁴, −400), damping × timestep 1.33: weave
+  and castering stay within 2% (worst 1.7% and 1.4%), capsize within 3%
+  except near its zero crossing at 6 m/s, and both critical speeds within
+  0.4% (second table).
+* The timestep was 2 ms with damping 700 until 2026-12-16 (weave and
+  castering within 1%, critical speeds within 0.3%); 1/300 s makes a
+  control step 40% cheaper (docs/performance.md). Measured on the way:
+  at 1/300 s, damping 300–450 passes (450: castering 0.6%); at 2.5 ms,
+  damping 500 passes (weave and castering 1.4%); at 5 ms no damping passes
+  (the weave stays 2.0–2.7% off while the contact is stable, and the rider
+  diverges).
 
 So the test suite checks the benchmark at 0.5 ms with (−10⁶, −3000) to the
 issue's tolerances (2% per eigenvalue, 1% weave speed, 2% capsize speed),
