@@ -477,7 +477,7 @@ class BikeTask(base.Task):
     self.fallen = self._has_fallen(physics, contacts)
     if self.report_outcomes or self._reads_outcomes:
       self.outcomes.update(physics, self.context.time, not self.fallen,
-                           contacts)
+                           contacts, self.context.step_cache)
     if self._phases and not self.fallen:
       self._advance_phase(physics)
 

@@ -39,7 +39,7 @@ class Context:
   desired: Dict[str, float] = dataclasses.field(default_factory=dict)
   # Measurements several states share, made once per control step (cleared
   # by the task before it measures the states).
-  step_cache: Dict[str, np.ndarray] = dataclasses.field(default_factory=dict)
+  step_cache: Dict[str, object] = dataclasses.field(default_factory=dict)
   pelvis0: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
   torso0: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
 
@@ -113,9 +113,13 @@ def _torso_rates(physics, ctx: Optional[Context] = None) -> np.ndarray:
   return np.array([local[1], local[0], local[2]])
 
 
-def tire_height(physics, wheel: str) -> float:
-  """Height of a tire's lowest point above the terrain below it, m."""
-  return physics.tire_height(wheel)
+def tire_height(physics, wheel: str, ctx: Optional[Context] = None) -> float:
+  """Height of a tire's lowest point above the terrain below it, m (made
+  once per control step with `ctx`; the outcomes read the same cache)."""
+  if ctx is None:
+    return physics.tire_height(wheel)
+  return _cached(ctx, 'tire_height/' + wheel,
+                 lambda p: p.tire_height(wheel), physics)
 
 
 def _desired(ctx: Context, name: str) -> float:
@@ -144,9 +148,9 @@ _STATES = [
     State('front_wheel_speed', 'v_f', 'front wheel linear speed', 'm/s',
           lambda p, c: p.front_wheel_speed(), needs='front_wheel', scale=4.0),
     State('rear_tire_height', 'h_r', 'rear tire height above the ground',
-          'm', lambda p, c: tire_height(p, 'rear_wheel'), scale=0.1),
+          'm', lambda p, c: tire_height(p, 'rear_wheel', c), scale=0.1),
     State('front_tire_height', 'h_f', 'front tire height above the ground',
-          'm', lambda p, c: tire_height(p, 'front_wheel'),
+          'm', lambda p, c: tire_height(p, 'front_wheel', c),
           needs='front_wheel', scale=0.1),
     State('pelvis_forward', 'x (paper: z)', 'pelvis position, forward',
           'm', lambda p, c: _pelvis_offset(p, c)[0], needs_rider=True, scale=0.1),

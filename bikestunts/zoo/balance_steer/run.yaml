@@ -85,7 +85,7 @@ rider:
     ankle: 500.0
   servo_saturation: 0.25
   damping_ratio: 1.0
-  armature: 0.01
+  armature: 0.04
   seated: true
 task:
   name: balance_steer
@@ -144,7 +144,7 @@ algo:
   _target_: bikestunts.framework.search.algorithms.neat_search
   _partial_: true
   pop_size: 90
-  generations: 11
+  generations: 7
   survival_threshold: 0.2
   structural_mutation: true
   patience: null
@@ -155,7 +155,7 @@ evaluator:
   start_method: spawn
   chunks_per_worker: 4
 sim:
-  timestep: 0.002
+  timestep: 0.0033333333333333335
   integrator: implicitfast
   cone: elliptic
   solver: Newton
