@@ -86,7 +86,7 @@ rider:
     ankle: 500.0
   servo_saturation: 0.25
   damping_ratio: 1.0
-  armature: 0.01
+  armature: 0.04
   seated: true
 task:
   name: endo_lift
@@ -174,7 +174,7 @@ evaluator:
   start_method: spawn
   chunks_per_worker: 4
 sim:
-  timestep: 0.002
+  timestep: 0.0033333333333333335
   integrator: implicitfast
   cone: elliptic
   solver: Newton

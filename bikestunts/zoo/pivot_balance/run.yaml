@@ -85,7 +85,7 @@ rider:
     ankle: 500.0
   servo_saturation: 0.25
   damping_ratio: 1.0
-  armature: 0.01
+  armature: 0.04
   seated: true
 task:
   name: pivot_balance
@@ -133,12 +133,12 @@ algo:
   patience: null
 evaluator:
   _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
-  workers: 1
+  workers: null
   failed_value: 0.0
   start_method: spawn
   chunks_per_worker: 4
 sim:
-  timestep: 0.002
+  timestep: 0.0033333333333333335
   integrator: implicitfast
   cone: elliptic
   solver: Newton
