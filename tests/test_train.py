@@ -12,6 +12,7 @@ import time
 import pytest
 
 from bikestunts.framework.apps import plot
+from bikestunts.framework.apps import runs
 
 BIN = os.path.dirname(sys.executable)
 TINY = ['algo.pop_size=8', 'algo.generations=4', 'task.horizon=80',
@@ -168,16 +169,20 @@ def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
 
 @pytest.mark.slow
 def test_neat_learns_to_balance_and_steer(tmp_path):
-  # The mission's first result, shortened (4 generations of the default 11,
-  # ~2 min): the learned policy must ride the fresh episodes and follow the
-  # handlebar commands, which a policy that only balances does not (its mean
-  # |handlebar error| is ~0.1 rad). Measured: 100% upright, 90% success,
-  # 0.042 rad; the full default run gets 98% (docs/learning.md).
+  # The mission's first result: the README's main command, the default run
+  # (7 generations, under a minute on 2 cores). The learned policy must ride
+  # the fresh episodes and follow the handlebar commands, which a policy
+  # that only balances does not (its mean |handlebar error| is ~0.1 rad).
+  # It is the zoo's balance_steer, byte for byte (same seed, same result).
+  # Measured: 97% success on 100 fresh episodes (docs/performance.md).
   out = tmp_path / 'learn'
   subprocess.run(
-      [os.path.join(BIN, 'bikestunts-train'), 'algo.generations=4',
-       f'hydra.run.dir={out}'],
+      [os.path.join(BIN, 'bikestunts-train'), f'hydra.run.dir={out}'],
       capture_output=True, text=True, check=True)
+  zoo = os.path.join(os.path.dirname(runs.zoo_path('balance_steer')),
+                     'best.policy')
+  with open(zoo, 'rb') as shipped, open(out / 'best.policy', 'rb') as new:
+    assert new.read() == shipped.read()
   evaluation = subprocess.run(
       [os.path.join(BIN, 'bikestunts-eval'), f'policy={out}/best.policy',
        'episodes=20', 'seed=3'],
