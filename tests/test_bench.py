@@ -61,3 +61,31 @@ def test_bench_rollout_section(tmp_path):
   # The two loops follow the same trajectory (to rounding).
   line = [l for l in section.splitlines() if 'differ by at most' in l][0]
   assert float(line.split('at most ')[1].split(' ')[0]) < 1e-9
+
+
+def test_bench_against_a_baseline_commit(tmp_path):
+  """baseline=<ref> times that commit (unpacked by git archive, in its own
+  worker process) against this code, in turn; against HEAD the two compute
+  the same thing (in a clean checkout: bit for bit)."""
+  doc = tmp_path / 'performance.md'
+  result = subprocess.run([BENCH, 'sections=[]', 'baseline=HEAD',
+                           'baseline_rounds=2', 'rider_segment=5',
+                           'bikes=[road,unicycle]', f'out={doc}'],
+                          capture_output=True, text=True, timeout=300)
+  assert result.returncode == 0, result.stderr
+  section = doc.read_text().split('<!-- bench:baseline -->')[1]
+  for case in ('rider: road', 'rider: unicycle',
+               'rollout: balance_steer, as the search runs it',
+               'rollout: balance_steer, every outcome measured'):
+    rows = [l for l in section.splitlines() if l.startswith(f'| {case}')]
+    assert len(rows) == 1, (case, section)
+    speedup = float(rows[0].split('**')[1].rstrip('x'))
+    assert 0.2 < speedup < 5.0, rows[0]
+
+
+def test_bench_rejects_an_unknown_baseline(tmp_path):
+  result = subprocess.run([BENCH, 'sections=[]', 'baseline=no-such-ref',
+                           f'out={tmp_path / "p.md"}'],
+                          capture_output=True, text=True, timeout=120)
+  assert result.returncode == 2, result.stderr
+  assert 'baseline=no-such-ref: not a commit of' in result.stderr

@@ -251,3 +251,35 @@ def test_final_reward_by_hand():
       pytest.approx(1.5))
   assert outcomes_lib.final_value(capped, {'max_rear_height_m': 0.2}) == (
       pytest.approx(1.0))
+
+
+class _Still:
+  """All-zero normalized actions (the task's action count)."""
+
+  def __init__(self, task):
+    self.n = len(task.action_names)
+
+  def act(self, t, obs):
+    del t, obs
+    return np.zeros(self.n)
+
+
+def test_the_search_skips_outcomes_only_where_the_task_reads_none():
+  """report_outcomes=False (the search) leaves out the stunt outcomes of a
+  task that reads none, with the same return; a stunt task still measures
+  the ones its rule needs, and every outcome is the same as eval's."""
+  task, physics = _build('balance_steer')
+  assert task.outcomes_read() == []
+  full = rollout.run_episode(task, physics, _Still(task), seed=3)
+  lean = rollout.run_episode(task, physics, _Still(task), seed=3,
+                             report_outcomes=False)
+  assert full.outcomes and not lean.outcomes
+  assert lean.ret == full.ret and lean.steps == full.steps
+  task, physics = _build('curb')
+  assert 'curb_climbed' in task.outcomes_read()
+  policy = _Still(task)
+  full = rollout.run_episode(task, physics, policy, seed=3)
+  lean = rollout.run_episode(task, physics, policy, seed=3,
+                             report_outcomes=False)
+  assert lean.outcomes == full.outcomes and lean.ret == full.ret
+

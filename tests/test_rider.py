@@ -223,3 +223,35 @@ def test_holds_pose_on_a_stand(bike, seated):
   drift = max(abs(physics.named.data.qpos['rider/' + j].item() - v)
               for j, v in scene.rider_pose.joints.items())
   assert drift < math.radians(5), math.degrees(drift)
+
+
+@pytest.mark.parametrize('bike', ['road', 'high_wheeler', 'unicycle'])
+def test_compiled_ik_gives_the_interpreters_floats(bike):
+  """numba must not change the arithmetic (no fastmath, no fused
+  multiply-adds): the compiled solve equals its own Python source, run by
+  the interpreter, bit for bit; and joint_targets is solve's joint vector."""
+  scene = _scene(bike)
+  bike_geo = pose_lib.BikeGeometry.from_spec(scene.bike)
+  geo = rider_lib.geometry(scene.rider)
+  base = pose_lib.default_target(bike_geo, geo)
+  constants = pose_lib.ik_constants(bike_geo, geo)
+  rng = np.random.default_rng(1)
+  for _ in range(50):
+    args = (*(base.pelvis + rng.uniform(-0.05, 0.05, 3)),
+            *(base.torso + rng.uniform(-0.3, 0.3, 3)), 0.2,
+            rng.uniform(-0.5, 0.5), rng.uniform(-7, 7), 0.6, 0.1, 0.15)
+    args = tuple(float(a) for a in args)
+    out = [np.empty(29), np.empty(29)]
+    points = [np.empty((2, 7, 3)), np.empty((2, 7, 3))]
+    ok = [pose_lib.solve_into(constants, *args, out[0], points[0]),
+          pose_lib.solve_into.py_func(constants, *args, out[1], points[1])]
+    assert ok[0] == ok[1]
+    np.testing.assert_array_equal(out[0], out[1])
+    np.testing.assert_array_equal(points[0], points[1])
+    target = pose_lib.PoseTarget(np.array(args[:3]), np.array(args[3:6]),
+                                 *args[6:])
+    pose = pose_lib.solve(bike_geo, geo, target)
+    np.testing.assert_array_equal(
+        pose_lib.joint_targets(bike_geo, geo, target),
+        np.array(list(pose.joints.values())))
+    assert list(pose.joints) == list(scene.rider_pose.joints)

@@ -430,6 +430,20 @@ def test_pelvis_displacement_reads_as_that_displacement(road, angles, offset):
     assert values[name] == pytest.approx(0.0, abs=1e-9)
 
 
+def test_each_control_step_measures_the_rider_afresh(road):
+  """The pelvis and torso measurements are shared by their states within a
+  control step (Context.step_cache) and made again at the next one."""
+  task, physics = road
+  _pose(physics)
+  rider = rider_lib.root_joint_id(physics)
+  adr = physics.model.jnt_qposadr[rider]
+  for k in range(1, 4):
+    physics.data.qpos[adr] += 0.01
+    values = _read(task, physics)
+    assert values['pelvis_forward'] == pytest.approx(0.01 * k, abs=1e-9)
+    assert set(task.context.step_cache) >= {'pelvis', 'torso'}
+
+
 def _torso_axes_in_frame(physics):
   frame = physics.named.data.xmat['bike/frame'].reshape(3, 3)
   return frame.T @ physics.named.data.xmat['rider/torso'].reshape(3, 3)
