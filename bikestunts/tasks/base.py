@@ -465,7 +465,7 @@ class BikeTask(base.Task):
     self._update_commands()
     data = physics.raw_data  # mujoco.MjData: no dm_control wrapper per field
     if (not math.isfinite(data.qpos.sum() + data.qvel.sum())
-        or data.warning.number[_WARNINGS].any()):
+        or physics.warning_counts[_WARNINGS].any()):
       self.diverged = True
       return
     self._values = self._measure(physics)

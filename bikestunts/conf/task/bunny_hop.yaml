@@ -44,7 +44,7 @@ task:
       search: false
       frozen: [zoo:balance_steer]
       start: {chain: false, wheel_speed: null}   # coast, cranks level
-      end: {signal: feature_time_s, below: 0.375}   # 1.5 m at 4 m/s, at any speed
+      end: {signal: feature_time_s, below: 0.45}   # 1.8 m at 4 m/s, at any speed
     - name: hop           # the searched spline; bars held; ends at the landing
       hold: {steer_rate: 0.0}
       end: {signal: after_landing_s, above: 0.005, time: 1.2}

@@ -135,7 +135,7 @@ class RiderControl:
 
   def driven_wheel_speed(self) -> float:
     """Linear speed of the driven wheel (spin x radius), m/s."""
-    return float(self.physics.data.qvel[self._driven_dof] * self._driven_radius)
+    return float(self._d.qvel[self._driven_dof]) * self._driven_radius
 
   def crank_target(self, wheel_speed: Optional[float]) -> float:
     """Crank angle target that makes the legs pedal toward `wheel_speed`.
@@ -144,8 +144,7 @@ class RiderControl:
     proportional correction of the speed error) and is kept within
     `max_lead` of the actual crank, so it cannot wind up.
     """
-    data = self.physics.data
-    crank = float(data.qpos[self._crank_qpos])
+    crank = float(self._d.qpos[self._crank_qpos])
     if wheel_speed is None or not self.physics.chain_engaged():
       self._crank_ref = None  # feet rest on the pedals and follow them
       return crank
@@ -199,7 +198,7 @@ class RiderControl:
       physics.set_brake('rear', command.rear_brake)
       self._brakes = brakes
     if command.seated is not None:
-      physics.data.eq_active[self._seat_weld] = int(command.seated)
+      self._d.eq_active[self._seat_weld] = command.seated
 
   def step(self, command: Command) -> None:
     """Applies a command and advances the physics by one control period."""

@@ -39,7 +39,7 @@ class BikePhysics(mjcf.Physics):
 
   def _reload_from_data(self, data, *args, **kwargs):
     super()._reload_from_data(data, *args, **kwargs)
-    for cached in ('raw_data', '_ix'):  # made from the old data
+    for cached in ('raw_data', 'warning_counts', '_ix'):  # of the old data
       self.__dict__.pop(cached, None)
 
   @functools.cached_property
@@ -47,6 +47,11 @@ class BikePhysics(mjcf.Physics):
     """The `mujoco.MjData` behind `data` (read in the control loop: an
     attribute, not dm_control's wrapper property, a few µs a step)."""
     return self.data.ptr
+
+  @functools.cached_property
+  def warning_counts(self) -> np.ndarray:
+    """A live view of MuJoCo's warning counters (by `mujoco.mjtWarning`)."""
+    return self.raw_data.warning.number
 
   # ---- structure -----------------------------------------------------------
   @functools.cached_property
