@@ -95,6 +95,21 @@ def _is_unset(value) -> bool:
   return isinstance(value, str) and value == '???'
 
 
+def _check_scalar(tp, value, where: str) -> None:
+  """Raises ConfigError if a float, int or bool field got another kind of
+  value (e.g. task.initial.speed=abc), before any simulation."""
+  if tp is float:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+  elif tp is int:
+    ok = isinstance(value, int) and not isinstance(value, bool)
+  elif tp is bool:
+    ok = isinstance(value, bool)
+  else:
+    return
+  if not ok:
+    raise ConfigError(f'{where}={show(value)}: must be a {tp.__name__}')
+
+
 def from_mapping(cls, data: Mapping[str, Any], context: str):
   """Builds dataclass `cls` from a mapping, recursing into nested dataclasses.
 
@@ -127,6 +142,8 @@ def from_mapping(cls, data: Mapping[str, Any], context: str):
     tp = _unwrap_optional(hints[name])
     if value is not None and _is_dataclass_type(tp):
       value = from_mapping(tp, value, f'{context}.{name}')
+    elif value is not None:
+      _check_scalar(tp, value, f'{context}.{name}')
     kwargs[name] = value
   missing = [n for n, f in fields.items()
              if n not in kwargs and f.default is dataclasses.MISSING
