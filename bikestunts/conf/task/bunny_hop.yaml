@@ -1,11 +1,16 @@
 # @package _global_
 # American bunny hop over a lying 0.3 m obstacle (momentum-driven, §6,
 # figure 9). The standing rider coasts up on the learned balance controller
-# (zoo:balance_steer) with the cranks level; 0.375 s before the front hub
-# reaches the obstacle (1.5 m at 4 m/s: a time, so that the hop meets the
+# (zoo:balance_steer) with the cranks level; 0.5 s before the front hub
+# reaches the obstacle (2.0 m at 4 m/s: a time, so that the hop meets the
 # obstacle at the same point of the spline at any start speed) a
 # searched spline over the pelvis (Table 3: t -> ỹ, z̃) makes the hop with
 # the bars held; from the landing on the balance controller steers again.
+# The trigger was 0.375 s at the old physics (2 ms, damping 700, armature
+# 0.01); at 1/300 s, damping 400, armature 0.04 the same search left the
+# front tire only ~0.24 m up when it reached the obstacle and it hit its
+# face in every episode (0%); 0.5 s gives the lift the time it now needs
+# (tools/stunt_experiments/framework_runs/bunny_hop_retune.md).
 # Pedalling through the approach made the take-off roll scatter, and
 # steering in the air (balance_steer sees the roll) rolled and yawed the
 # bike over: coasting and holding the bars remove both (docs/stunts.md).
@@ -44,7 +49,7 @@ task:
       search: false
       frozen: [zoo:balance_steer]
       start: {chain: false, wheel_speed: null}   # coast, cranks level
-      end: {signal: feature_time_s, below: 0.45}   # 1.8 m at 4 m/s, at any speed
+      end: {signal: feature_time_s, below: 0.5}   # 2.0 m at 4 m/s, at any speed
     - name: hop           # the searched spline; bars held; ends at the landing
       hold: {steer_rate: 0.0}
       end: {signal: after_landing_s, above: 0.005, time: 1.2}
