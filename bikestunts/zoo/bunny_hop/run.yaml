@@ -89,7 +89,7 @@ rider:
     ankle: 500.0
   servo_saturation: 0.25
   damping_ratio: 1.0
-  armature: 0.01
+  armature: 0.04
   seated: true
 task:
   name: bunny_hop
@@ -144,7 +144,7 @@ task:
       wheel_speed: null
     end:
       signal: feature_time_s
-      below: 0.375
+      below: 0.5
   - name: hop
     hold:
       steer_rate: 0.0
@@ -188,12 +188,12 @@ algo:
   bounds: null
 evaluator:
   _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
-  workers: 1
+  workers: null
   failed_value: 0.0
   start_method: spawn
   chunks_per_worker: 4
 sim:
-  timestep: 0.002
+  timestep: 0.0033333333333333335
   integrator: implicitfast
   cone: elliptic
   solver: Newton

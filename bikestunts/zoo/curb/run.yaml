@@ -100,7 +100,7 @@ task:
   reward: []
   horizon: 900
   control_dt: 0.01
-  episodes: 4
+  episodes: 8
   initial:
     speed: 3.0
     speed_noise: 0.25
