@@ -91,7 +91,11 @@ def test_every_column_has_its_type_and_values(tmp_path, capsys):
     height, touch = d[f'{wheel}_tire_height'], d[f'{wheel}_contact']
     assert np.isfinite(height).all()
     assert touch.mean() > 0.8, wheel
-    assert (abs(height[touch]) < 0.02).all(), wheel
+    # Touching, the tire is on the ground below it, except on the curb's
+    # edge on the way up (the ground below its lowest point is still the
+    # road: up to the curb's 0.12 m).
+    assert (abs(height[touch]) < 0.02).mean() > 0.99, wheel
+    assert (height[touch] < 0.12 + 0.02).all(), wheel
     assert (height[~touch] > -0.005).all(), wheel
   assert d['front_tire_height'].max() > 0.1      # lifted onto the curb
   assert np.unique(d['phase']).tolist() == [0, 1, 2]

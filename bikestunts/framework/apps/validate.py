@@ -63,7 +63,7 @@ def rider_checks() -> str:
            '3.5–4.5 m/s after the first second, mean within 0.1 m/s of 4, '
            'hand/foot gap < 10 mm).', '',
            '| bike | upright | speed after 1 s (m/s) | mean speed | '
-           'max \|roll\| | max hand/foot gap |',
+           r'max \|roll\| | max hand/foot gap |',
            '|---|---|---|---|---|---|']
   for bike in ('road', 'bmx', 'high_wheeler'):
     r = play.ride(_rider_physics(bike), controllers.BalancePD(speed=4.0),
