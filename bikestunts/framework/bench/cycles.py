@@ -96,9 +96,9 @@ def rider_bikes() -> List[str]:
 
 @contextlib.contextmanager
 def _timed_solve(totals: list):
-  """Adds the time of every `pose.joint_targets` call (the IK) made by the
+  """Adds the time of every `pose.solve_into` call (the IK) made by the
   control layer to totals[0] while active."""
-  solve = pose_lib.joint_targets
+  solve = pose_lib.solve_into
 
   def timed(*args, **kwargs):
     t0 = time.perf_counter()
@@ -106,11 +106,11 @@ def _timed_solve(totals: list):
       return solve(*args, **kwargs)
     finally:
       totals[0] += time.perf_counter() - t0
-  rider_control.pose_lib.joint_targets = timed
+  rider_control.pose_lib.solve_into = timed
   try:
     yield
   finally:
-    rider_control.pose_lib.joint_targets = solve
+    rider_control.pose_lib.solve_into = solve
 
 
 class _RiderBench:
@@ -119,7 +119,7 @@ class _RiderBench:
   Each call of `segment()` runs one segment of `segment` control steps from
   the rolling start three times: (1) the plain control loop
   (`RiderControl.step`) for the rate; (2) the same loop with the control
-  layer (`apply`, with `pose.solve` timed inside it) and the physics
+  layer (`apply`, with `pose.solve_into` timed inside it) and the physics
   (`advance`) timed apart, for the split; (3) a bare
   `mujoco.mj_step(m, d, substeps)` loop from the same start, for the
   framework's overhead. Every segment does the same work, so their spread
@@ -263,7 +263,7 @@ def render_rider_section(results: Sequence[dict], command: str,
       f'rider, on flat ground, started riding at {speed:g} m/s '
       '(`rider_control.start_riding`); every control step '
       '`RiderControl.step` turns a constant command (handlebar 0, driven '
-      f'wheel at {speed:g} m/s) into servo targets through `pose.solve` and '
+      f'wheel at {speed:g} m/s) into servo targets through `pose.solve_into` and '
       'advances the physics by `substeps` x timestep. No decorative '
       'geometry, default '
       '`SimOptions`; single process on one core. Timed in segments of '
@@ -279,7 +279,7 @@ def render_rider_section(results: Sequence[dict], command: str,
       '- Real-time factor: best control steps/s x control period.',
       '- Split (µs per control step, median segment, timed in a separate '
       'pass): IK = '
-      '`pose.solve`; control = the rest of `RiderControl.apply` (targets, '
+      '`pose.solve_into` (compiled); control = the rest of `RiderControl.apply` (targets, '
       'crank reference, servo and brake writes); physics = '
       '`RiderControl.advance()` (dm_control\'s legacy step on the raw '
       'pointers: `mj_step2`, `mj_step` x (substeps - 1), `mj_step1`, '
