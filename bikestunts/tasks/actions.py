@@ -40,7 +40,7 @@ class Targets:
     return rider_control.Command(
         handlebar=self.handlebar, wheel_speed=self.wheel_speed,
         front_brake=self.front_brake, rear_brake=self.rear_brake,
-        pelvis=tuple(self.pelvis), torso=tuple(self.torso),
+        pelvis=tuple(self.pelvis.tolist()), torso=tuple(self.torso.tolist()),
         seated=self.seated)
 
 

@@ -359,6 +359,7 @@ class BikeTask(base.Task):
       self._bind(physics)
     self.control.reset()
     horizon_s = spec.horizon * spec.control_dt
+    self._cursor = {}
     self._schedules = {k: s.sample(rng, horizon_s)
                        for k, s in spec.commands.items()}
     # D perturbs the start, not the task: the rider pedals toward the
@@ -407,13 +408,16 @@ class BikeTask(base.Task):
     self._tire_geom[tires] = True
 
   def _update_commands(self) -> None:
+    """Each command's value now: that of its last segment started by now
+    (time only moves forward within an episode: each schedule keeps a
+    cursor, reset when the episode starts)."""
     t = self.context.time
     for name, segments in self._schedules.items():
-      value = segments[0][1]
-      for start, v in segments:
-        if start <= t:
-          value = v
-      self.context.desired[name] = value
+      k = self._cursor.get(name, 0)
+      while k + 1 < len(segments) and segments[k + 1][0] <= t:
+        k += 1
+      self._cursor[name] = k
+      self.context.desired[name] = segments[k][1]
 
   def _measure(self, physics) -> Dict[str, float]:
     self.context.step_cache.clear()  # a new step: nothing measured yet
