@@ -17,6 +17,7 @@ import math
 from typing import Any, Dict, Mapping, Optional, Sequence
 
 import mujoco
+import numba
 import numpy as np
 from dm_control.suite import base
 from dm_env import specs
@@ -34,6 +35,21 @@ P = physics_lib.P
 _WARNINGS = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC,
                               mujoco.mjtWarning.mjWARN_BADQPOS,
                               mujoco.mjtWarning.mjWARN_BADQVEL)]
+_BADQACC, _BADQPOS, _BADQVEL = _WARNINGS
+
+
+@numba.njit(cache=True)
+def _invalid(qpos, qvel, warnings) -> bool:
+  """A NaN or infinity in the state, or a MuJoCo bad-state warning (one
+  compiled pass instead of three numpy calls, every control step)."""
+  for x in qpos:
+    if not math.isfinite(x):
+      return True
+  for x in qvel:
+    if not math.isfinite(x):
+      return True
+  return (warnings[_BADQACC] > 0 or warnings[_BADQPOS] > 0
+          or warnings[_BADQVEL] > 0)
 
 
 @dataclasses.dataclass
@@ -287,6 +303,9 @@ class BikeTask(base.Task):
       start = len(self._terms)
       self._terms += own
       self._phase_terms.append((list(range(start, len(self._terms))), own))
+    # The same terms as fn(values, dt), parameters bound (get_reward).
+    self._phase_fns = [[t.bound() for t in terms]
+                       for _, terms in self._phase_terms]
     self._final = list(spec.final_reward)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += phases_lib.states_of(self._phases)
@@ -403,9 +422,11 @@ class BikeTask(base.Task):
     self._reads_outcomes = bool(self.outcomes_read())
     tires = [physics.model.name2id(P + w + '_tire', 'geom')
              for w in ('rear_wheel', 'front_wheel') if physics.has_joint(w)]
-    self._world_geom = physics.model.geom_bodyid == 0
-    self._tire_geom = np.zeros(physics.model.ngeom, bool)
-    self._tire_geom[tires] = True
+    # Python tuples: indexed per contact, a numpy array costs ~0.1 µs a read.
+    self._world_geom = tuple((physics.model.geom_bodyid == 0).tolist())
+    tire = np.zeros(physics.model.ngeom, bool)
+    tire[tires] = True
+    self._tire_geom = tuple(tire.tolist())
 
   def _update_commands(self) -> None:
     """Each command's value now: that of its last segment started by now
@@ -468,8 +489,7 @@ class BikeTask(base.Task):
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
     data = physics.raw_data  # mujoco.MjData: no dm_control wrapper per field
-    if (not math.isfinite(data.qpos.sum() + data.qvel.sum())
-        or physics.warning_counts[_WARNINGS].any()):
+    if _invalid(data.qpos, data.qvel, physics.warning_counts):
       self.diverged = True
       return
     self._values = self._measure(physics)
@@ -545,9 +565,9 @@ class BikeTask(base.Task):
       self._scored_step = self.steps
       reward = 0.0
       if not self.fallen:
-        index, terms = self._phase_terms[self.phase]
-        rewards = rewards_lib.term_values(terms, self._values,
-                                          self.spec.control_dt)
+        index, _ = self._phase_terms[self.phase]
+        values, dt = self._values, self.spec.control_dt
+        rewards = [fn(values, dt) for fn in self._phase_fns[self.phase]]
         for k, r in zip(index, rewards):
           self._term_sums[k] += r
         reward = sum(rewards)

@@ -109,7 +109,7 @@ class Outcomes:
                   for w in self._wheels}
     self._hub = {w: model.name2id(names_lib.BIKE_PREFIX + w, 'body')
                  for w in self._wheels}
-    self._world = np.asarray(model.geom_bodyid) == 0
+    self._world = tuple((np.asarray(model.geom_bodyid) == 0).tolist())
     self._tire_wheel = {g: w for w, g in self._tire.items()}
     self._frame = model.name2id(names_lib.BIKE_PREFIX + 'frame', 'body')
     self._need_bottom = 'curb' in features

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import functools
 import inspect
 import math
 import typing
@@ -110,6 +111,10 @@ class Term:
 
   def __call__(self, values: Values, dt: float) -> float:
     return REGISTRY[self.name](values, dt, **self.params)
+
+  def bound(self) -> Callable[[Values, float], float]:
+    """The term as fn(values, dt), its parameters bound (the hot path)."""
+    return functools.partial(REGISTRY[self.name], **self.params)
 
 
 def _signature(fn: TermFn):

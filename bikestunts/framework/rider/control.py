@@ -101,6 +101,7 @@ class RiderControl:
     self._driven_radius = physics.wheel_radius(driven)
     self._ratio = physics.gear_ratio()
     self._seat_weld = model.name2id(names_lib.SEAT_WELD, 'equality')
+    self._chain = model.name2id(physics_lib.P + 'chain', 'equality')
     # Position servos damp joint velocity toward zero; adding (kv / kp) times
     # the target's velocity to the target makes them track a moving target
     # (kp (q* - q) + kv (q̇* - q̇)), which pedalling needs.
@@ -144,12 +145,13 @@ class RiderControl:
     proportional correction of the speed error) and is kept within
     `max_lead` of the actual crank, so it cannot wind up.
     """
-    crank = float(self._d.qpos[self._crank_qpos])
-    if wheel_speed is None or not self.physics.chain_engaged():
+    d = self._d
+    crank = float(d.qpos[self._crank_qpos])
+    if wheel_speed is None or not d.eq_active[self._chain]:  # chain off
       self._crank_ref = None  # feet rest on the pedals and follow them
       return crank
     scale = 1.0 / (self._driven_radius * self._ratio)  # m/s -> crank rad/s
-    error = wheel_speed - self.driven_wheel_speed()
+    error = wheel_speed - float(d.qvel[self._driven_dof]) * self._driven_radius
     omega_ref = (wheel_speed + self.speed_gain * error) * scale
     ref = crank if self._crank_ref is None else self._crank_ref
     ref += omega_ref * self.control_dt
