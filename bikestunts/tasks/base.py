@@ -276,6 +276,7 @@ class BikeTask(base.Task):
     self.report_outcomes = True
     self._reads_outcomes = True
     self._states = states_lib.lookup(spec.states)
+    self._scales = [(s.name, s.scale) for s in self._states]
     self._actions = actions_lib.lookup(spec.actions)
     self._phases = list(spec.phases)
     # Every action any source drives, in a fixed order (the recorded ones).
@@ -522,16 +523,26 @@ class BikeTask(base.Task):
                            self.spec.initial.speed, physics)
 
   def _has_fallen(self, physics, contacts=None) -> bool:
-    """Whether the cycle has fallen (`contacts`: this step's (geom1, geom2)
-    pairs, listed from the physics if not given)."""
+    """Whether the cycle has fallen.
+
+    Args:
+      physics: The scene's physics.
+      contacts: This step's (geom1, geom2) pairs, from `after_step`, which
+        has just measured the states (roll and pitch are then read from
+        them); None measures everything from the physics.
+    """
     term = self.spec.termination
+    measured = self._values if contacts is not None else {}
     if contacts is None:
       d = physics.raw_data
       contacts = d.contact.geom[:d.ncon].tolist()
-    if abs(physics.roll()) > term.max_roll:
+    roll = measured.get('roll')
+    if abs(physics.roll() if roll is None else roll) > term.max_roll:
       return True
-    if term.max_pitch is not None and abs(physics.pitch()) > term.max_pitch:
-      return True
+    if term.max_pitch is not None:
+      pitch = measured.get('pitch')
+      if abs(physics.pitch() if pitch is None else pitch) > term.max_pitch:
+        return True
     if term.ground_contact:
       # Anything but a tire touching a world (terrain) geom is a fall.
       world, tire = self._world_geom, self._tire_geom
@@ -543,7 +554,8 @@ class BikeTask(base.Task):
   def observation_vector(self) -> np.ndarray:
     """What policies see: the task's states in order, each divided by its
     typical magnitude (`State.scale`)."""
-    return np.array([self._values[s.name] / s.scale for s in self._states])
+    values = self._values
+    return np.array([values[name] / scale for name, scale in self._scales])
 
   def get_observation(self, physics) -> 'collections.OrderedDict':
     """The same normalized values as `observation_vector`, by state name."""
