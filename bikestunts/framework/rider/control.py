@@ -18,6 +18,7 @@ from typing import Optional, Sequence
 from absl import logging
 from dm_control.rl import control
 import mujoco
+import numba
 import numpy as np
 
 from bikestunts.framework.sim import physics as physics_lib
@@ -52,6 +53,15 @@ class Command:
   pelvis: Sequence[float] = (0.0, 0.0, 0.0)
   torso: Sequence[float] = (0.0, 0.0, 0.0)
   seated: Optional[bool] = None
+
+
+@numba.njit(cache=True)
+def _any_new(counts, before) -> bool:
+  """Whether any warning count grew (compiled: it runs every control step)."""
+  for k in range(len(counts)):
+    if counts[k] > before[k]:
+      return True
+  return False
 
 
 class RiderControl:
@@ -124,6 +134,7 @@ class RiderControl:
     self._m, self._d = model.ptr, physics.data.ptr
     self._plain_step = (not physics.legacy_step or model.opt.integrator
                         == mujoco.mjtIntegrator.mjINT_RK4)
+    self._warnings_before = np.zeros_like(physics._warnings)  # pylint: disable=protected-access
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
@@ -224,13 +235,13 @@ class RiderControl:
       return
     # dm_control's check_invalid_state, without its context manager's cost:
     # any new MuJoCo warning is an invalid state.
-    warnings = physics._warnings  # pylint: disable=protected-access
-    before = warnings.copy()
+    warnings, before = physics._warnings, self._warnings_before  # pylint: disable=protected-access
+    before[:] = warnings
     mujoco.mj_step2(m, d)
     if self.substeps > 1:
       mujoco.mj_step(m, d, self.substeps - 1)
     mujoco.mj_step1(m, d)
-    if (warnings > before).any():
+    if _any_new(warnings, before):
       self._invalid_state(warnings > before)
 
   def _invalid_state(self, new) -> None:
