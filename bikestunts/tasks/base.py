@@ -379,9 +379,9 @@ class BikeTask(base.Task):
       self._bind(physics)
     self.control.reset()
     horizon_s = spec.horizon * spec.control_dt
-    self._cursor = {}
     self._schedules = {k: s.sample(rng, horizon_s)
                        for k, s in spec.commands.items()}
+    self._cursors = [[k, s, 0] for k, s in self._schedules.items()]
     # D perturbs the start, not the task: the rider pedals toward the
     # nominal speed (a perturbed target would change, episode by episode, the
     # lean a turn needs, which the states do not show).
@@ -433,13 +433,13 @@ class BikeTask(base.Task):
     """Each command's value now: that of its last segment started by now
     (time only moves forward within an episode: each schedule keeps a
     cursor, reset when the episode starts)."""
-    t = self.context.time
-    for name, segments in self._schedules.items():
-      k = self._cursor.get(name, 0)
+    t, desired = self.context.time, self.context.desired
+    for cursor in self._cursors:  # [name, segments, index]
+      name, segments, k = cursor
       while k + 1 < len(segments) and segments[k + 1][0] <= t:
         k += 1
-      self._cursor[name] = k
-      self.context.desired[name] = segments[k][1]
+      cursor[2] = k
+      desired[name] = segments[k][1]
 
   def _measure(self, physics) -> Dict[str, float]:
     self.context.step_cache.clear()  # a new step: nothing measured yet
@@ -578,11 +578,11 @@ class BikeTask(base.Task):
       reward = 0.0
       if not self.fallen:
         index, _ = self._phase_terms[self.phase]
-        values, dt = self._values, self.spec.control_dt
-        rewards = [fn(values, dt) for fn in self._phase_fns[self.phase]]
-        for k, r in zip(index, rewards):
-          self._term_sums[k] += r
-        reward = sum(rewards)
+        values, dt, sums = self._values, self.spec.control_dt, self._term_sums
+        for k, fn in zip(index, self._phase_fns[self.phase]):
+          r = fn(values, dt)
+          sums[k] += r
+          reward += r
       if self._final and self._ending():
         for k, term in enumerate(self._final):
           value = outcomes_lib.final_value(term, self.outcomes.values)
