@@ -7,8 +7,9 @@ fixed hand-tuned PD steering policy rides whole episodes. Timed:
   / after_step / reward / termination, `RiderControl`, the states);
 - bare: what a minimal hand-written script must do each control step for the
   same behaviour: the 4 observations straight from qpos/qvel, the same
-  policy, the handlebar and crank targets, the same `pose.solve` IK (the
-  rider is part of the simulated system), the servo targets into `data.ctrl`
+  policy, the handlebar and crank targets, the same compiled IK
+  (`pose.solve_into`, as `RiderControl.apply` calls it: the rider is part
+  of the simulated system), the servo targets into `data.ctrl`
   and `mujoco.mj_step(m, d, substeps)`; no task, state, reward or
   termination code. Both start from the same `initialize_episode` state
   (the reset is timed in both);
@@ -27,7 +28,6 @@ observations, policy and IK, stays serial in this process) against the
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
@@ -117,13 +117,13 @@ class _Layout:
     self.scale = 1.0 / (self.radius * ctl._ratio)  # pylint: disable=protected-access
     self.gain, self.max_lead = ctl.speed_gain, ctl.max_lead
     self.dt, self.nsub = task.spec.control_dt, ctl.substeps
-    d = ctl.default
-    self.base = dataclasses.replace(d, pelvis=d.pelvis + 0.0,
-                                    torso=d.torso + 0.0)
-    self.bike, self.rider = ctl.bike_geometry, ctl.rider_geometry
     self.names = ctl._joint_names  # pylint: disable=protected-access
     self.ids = ctl._ctrl_ids  # pylint: disable=protected-access
     self.lead = ctl._velocity_lead  # pylint: disable=protected-access
+    # The IK as RiderControl.apply calls it: its constants and the default
+    # pose as floats, made once.
+    self.constants = ctl._ik_constants  # pylint: disable=protected-access
+    self.base_floats = ctl._default  # pylint: disable=protected-access
     self.lead_now = ctl._lead_now  # pylint: disable=protected-access
     self.lead_prev = ctl._lead_prev  # pylint: disable=protected-access
     self.limit = actions_lib.HANDLEBAR_LIMIT
@@ -145,7 +145,9 @@ def bare_episode(task, physics, gains: Sequence[float], seed: int, steps: int,
   m, d = physics.model.ptr, physics.data.ptr
   qpos, qvel, ctrl = d.qpos, d.qvel, d.ctrl
   qa, da, dt = lay.qa, lay.da, lay.dt
-  targets, b = pose_lib.joint_targets, lay.base
+  solve, c, n = pose_lib.solve_into, lay.constants, len(lay.names)
+  px, py, pz, phi, psi, chi, pitch, elbow, knee, foot = lay.base_floats
+  points = np.empty((2, 7, 3))
   w = np.zeros(3)
   handlebar, crank_ref, previous, seg = 0.0, None, None, 0
   desired = schedule[0][1]
@@ -170,9 +172,9 @@ def bare_episode(task, physics, gains: Sequence[float], seed: int, steps: int,
                                        * lay.radius)) * lay.scale
     ref = (crank if crank_ref is None else crank_ref) + omega * dt
     crank_ref = min(max(ref, crank - lay.max_lead), crank + lay.max_lead)
-    q = targets(lay.bike, lay.rider, pose_lib.PoseTarget(
-        b.pelvis + 0.0, b.torso + 0.0, b.pelvis_pitch, handlebar, crank_ref,
-        b.elbow_out, b.knee_out, b.foot_pitch))
+    q = np.empty(n)
+    solve(c, px, py, pz, phi, psi, chi, pitch, handlebar, crank_ref, elbow,
+          knee, foot, q, points)
     ctrl[lay.ids] = q if previous is None else (lay.lead_now * q
                                                 - lay.lead_prev * previous)
     previous = q
@@ -298,7 +300,7 @@ def batch_generation(task, physics, gains: np.ndarray, seed: int, steps: int,
   """All candidates from one initial state in lockstep with `mujoco.batch`.
 
   Per control step: observations of every simulation from the batch's
-  qpos/qvel (vectorized), the PD policy (vectorized), then `pose.solve` for
+  qpos/qvel (vectorized), the PD policy (vectorized), then `pose.solve_into` for
   each simulation in turn (serial Python), servo targets written into the
   batch's ctrl, and one `Batch.step(nstep=substeps)` on `nthread` threads.
 
@@ -324,6 +326,7 @@ def batch_generation(task, physics, gains: np.ndarray, seed: int, steps: int,
   handlebar = np.zeros(nsim)
   crank_ref, previous = None, None
   q = np.empty((nsim, len(names)))
+  points = np.empty((2, 7, 3))  # the IK's limb points (unused)
   seg, desired = 0, schedule[0][1]
   for k in range(steps):
     t = k * dt
@@ -351,8 +354,9 @@ def batch_generation(task, physics, gains: np.ndarray, seed: int, steps: int,
     ref = (crank if crank_ref is None else crank_ref) + omega * dt
     crank_ref = np.clip(ref, crank - lay.max_lead, crank + lay.max_lead)
     for i in range(nsim):  # the serial part: IK per simulation
-      q[i] = pose_lib.joint_targets(lay.bike, lay.rider, dataclasses.replace(
-          lay.base, steer=float(handlebar[i]), crank=float(crank_ref[i])))
+      pose_lib.solve_into(lay.constants, *lay.base_floats[:7],
+                          float(handlebar[i]), float(crank_ref[i]),
+                          *lay.base_floats[7:], q[i], points)
     ctrl[:, lay.ids] = q if previous is None else (lay.lead_now * q
                                                    - lay.lead_prev * previous)
     previous = q.copy()
@@ -443,7 +447,7 @@ def render_section(loops: dict, generation: Optional[dict],
       'search\'s loop.',
       '- bare: a hand-written loop doing only what the same behaviour '
       'needs: the 4 observations from qpos/qvel, the same policy, handlebar '
-      'and crank targets, the same `pose.solve` IK, servo targets into '
+      'and crank targets, the same `pose.solve_into` IK, servo targets into '
       '`data.ctrl`, `mujoco.mj_step(m, d, substeps)`; no task, state, reward '
       'or termination code (`bikestunts/framework/bench_rollout.py`).',
       f'- Same trajectory: over the first {r["check_steps"]} control steps '
@@ -485,7 +489,7 @@ def render_section(loops: dict, generation: Optional[dict],
         '',
         f'- batch: `mujoco.batch.Batch(model, nsim={g["candidates"]}, '
         f'nthread={g["workers"]})`; per control step the observations and '
-        'policy of all simulations vectorized in numpy, then `pose.solve` '
+        'policy of all simulations vectorized in numpy, then `pose.solve_into` '
         'for each simulation in turn (serial, in this process), ctrl '
         'written, one `Batch.step(nstep=substeps)`. Bare-loop logic, no task '
         f'framework. Simulation 0 matches `run_episode` to '
@@ -510,7 +514,7 @@ def render_section(loops: dict, generation: Optional[dict],
         f'{g["batch_1thread"] / g["serial"]:.2f}.',
         '',
         'Reading: under `mujoco.batch` only `Batch.step` runs on the '
-        'threads; the observations, policy and one `pose.solve` per '
+        'threads; the observations, policy and one `pose.solve_into` per '
         'simulation stay serial Python in one process (a quarter to a '
         'third of the '
         'bare loop\'s time per control step, see above), so the batch can '
