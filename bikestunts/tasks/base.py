@@ -32,10 +32,10 @@ from bikestunts.tasks import rewards as rewards_lib
 from bikestunts.tasks import states as states_lib
 
 P = physics_lib.P
-_WARNINGS = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC,
-                              mujoco.mjtWarning.mjWARN_BADQPOS,
-                              mujoco.mjtWarning.mjWARN_BADQVEL)]
-_BADQACC, _BADQPOS, _BADQVEL = _WARNINGS
+# The warnings that mean a bad state (their indices into the counters).
+_BADQACC, _BADQPOS, _BADQVEL = (int(w) for w in (
+    mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL))
 
 
 @numba.njit(cache=True)
@@ -304,9 +304,6 @@ class BikeTask(base.Task):
       start = len(self._terms)
       self._terms += own
       self._phase_terms.append((list(range(start, len(self._terms))), own))
-    # The same terms as fn(values, dt), parameters bound (get_reward).
-    self._phase_fns = [[t.bound() for t in terms]
-                       for _, terms in self._phase_terms]
     self._final = list(spec.final_reward)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += phases_lib.states_of(self._phases)
@@ -351,6 +348,10 @@ class BikeTask(base.Task):
       if s.needs == 'front_wheel' and bike.is_unicycle:
         raise ValueError(f'task {self.spec.name!r}: state {s.name!r} needs a '
                          f'front wheel, which bike {bike.name!r} lacks')
+
+  @property
+  def _measuring_outcomes(self) -> bool:
+    return self.report_outcomes or self._reads_outcomes
 
   def outcomes_read(self) -> list:
     """The outcomes the task itself reads: its success rule's, its final
@@ -500,9 +501,9 @@ class BikeTask(base.Task):
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
     contacts = data.contact.geom[:data.ncon].tolist() if data.ncon else []
     self.fallen = self._has_fallen(physics, contacts)
-    if self.report_outcomes or self._reads_outcomes:
+    if self._measuring_outcomes:
       self.outcomes.update(physics, self.context.time, not self.fallen,
-                           contacts, self.context.step_cache)
+                           contacts, self.context)
     if self._phases and not self.fallen:
       self._advance_phase(physics)
 
@@ -577,10 +578,10 @@ class BikeTask(base.Task):
       self._scored_step = self.steps
       reward = 0.0
       if not self.fallen:
-        index, _ = self._phase_terms[self.phase]
+        index, terms = self._phase_terms[self.phase]
         values, dt, sums = self._values, self.spec.control_dt, self._term_sums
-        for k, fn in zip(index, self._phase_fns[self.phase]):
-          r = fn(values, dt)
+        for k, term in zip(index, terms):
+          r = term(values, dt)
           sums[k] += r
           reward += r
       if self._final and self._ending():
@@ -615,7 +616,7 @@ class BikeTask(base.Task):
   def outcome_values(self) -> Dict[str, float]:
     """The episode's outcomes so far (tasks/outcomes.py); empty if they were
     not measured (`report_outcomes` off and none read by the task)."""
-    if not (self.report_outcomes or self._reads_outcomes):
+    if not self._measuring_outcomes:
       return {}
     return dict(self.outcomes.values)
 

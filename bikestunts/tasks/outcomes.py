@@ -37,6 +37,7 @@ import numpy as np
 
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.sim import names as names_lib
+from bikestunts.tasks import states as states_lib
 
 UP = 0.02          # m: a tire at this height or more is up
 LANDING_MIN = 0.1  # s: a tire-up run this long ends in a landing
@@ -87,12 +88,6 @@ class Sample:
   speed: float = 0.0
 
 
-def _height(physics, wheel: str, cache) -> float:
-  """The tire's height, from this step's cache if a state measured it."""
-  value = None if cache is None else cache.get('tire_height/' + wheel)
-  return physics.tire_height(wheel) if value is None else value
-
-
 class Outcomes:
   """Per-episode outcome accumulator over one scene's physics."""
 
@@ -132,15 +127,15 @@ class Outcomes:
     self._climbed_at = None
     self.last = first
 
-  def measure(self, physics, contacts=None, cache=None) -> 'Sample':
+  def measure(self, physics, contacts=None, context=None) -> 'Sample':
     """The instantaneous quantities the outcomes are built from.
 
     Args:
       physics: The scene's physics.
       contacts: The (geom1, geom2) pairs of the active contacts, if the
         caller already listed them this step (`BikeTask.after_step` does).
-      cache: This step's shared measurements (`states.Context.step_cache`):
-        tire heights the states measured are read from it.
+      context: The episode's `states.Context`, if the states were measured
+        this step: tire heights go through its step cache (made once).
     """
     d = physics.raw_data
     if contacts is None:
@@ -158,7 +153,8 @@ class Outcomes:
         touched = True
     x, y, _ = d.xpos[self._frame].tolist()
     return Sample(
-        height={w: _height(physics, w, cache) for w in self._wheels},
+        height={w: states_lib.tire_height(physics, w, context)
+                for w in self._wheels},
         contact=contact,
         hub_x={w: float(d.xpos[self._hub[w], 0]) for w in self._wheels},
         bottom_z=({w: physics.tire_bottom(w)[2] for w in self._wheels}
@@ -167,10 +163,10 @@ class Outcomes:
         speed=physics.forward_speed())
 
   def update(self, physics, time: float, upright: bool,
-             contacts=None, cache=None) -> None:
+             contacts=None, context=None) -> None:
     """Adds one control step; `upright` is False on the step of a fall
-    (`contacts`, `cache`: as in `measure`)."""
-    self.add(self.measure(physics, contacts, cache), time, upright)
+    (`contacts`, `context`: as in `measure`)."""
+    self.add(self.measure(physics, contacts, context), time, upright)
 
   def add(self, m: 'Sample', time: float, upright: bool) -> None:
     """Adds one control step's sample (what `update` measured)."""

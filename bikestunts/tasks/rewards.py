@@ -110,10 +110,12 @@ class Term:
   states: Sequence[str]
 
   def __call__(self, values: Values, dt: float) -> float:
-    return REGISTRY[self.name](values, dt, **self.params)
+    return self._fn(values, dt)
 
-  def bound(self) -> Callable[[Values, float], float]:
-    """The term as fn(values, dt), its parameters bound (the hot path)."""
+  @functools.cached_property
+  def _fn(self) -> Callable[[Values, float], float]:
+    """The registered function with the parameters bound, made once (it
+    runs every control step)."""
     return functools.partial(REGISTRY[self.name], **self.params)
 
 

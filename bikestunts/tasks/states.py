@@ -101,16 +101,18 @@ def _torso(physics, ctx: Context) -> np.ndarray:
   return _cached(ctx, 'torso', torso_angles, physics)
 
 
-def _torso_rates(physics, ctx: Optional[Context] = None) -> np.ndarray:
+def torso_rates(physics) -> np.ndarray:
   """Torso angular velocity relative to the frame, in frame axes (y, x, z)."""
-  if ctx is not None:
-    return _cached(ctx, 'torso_rates', _torso_rates, physics)
   d = physics.raw_data
   rot = _frame_rotation(physics)
   w = (d.cvel[physics.body_id(R + 'torso')][:3]
        - d.cvel[physics.body_id(P + 'frame')][:3])
   local = rot.T @ w
   return np.array([local[1], local[0], local[2]])
+
+
+def _torso_rates(physics, ctx: Context) -> np.ndarray:
+  return _cached(ctx, 'torso_rates', torso_rates, physics)
 
 
 def tire_height(physics, wheel: str, ctx: Optional[Context] = None) -> float:

@@ -162,7 +162,7 @@ class RiderControl:
       self._crank_ref = None  # feet rest on the pedals and follow them
       return crank
     scale = 1.0 / (self._driven_radius * self._ratio)  # m/s -> crank rad/s
-    error = wheel_speed - float(d.qvel[self._driven_dof]) * self._driven_radius
+    error = wheel_speed - self.driven_wheel_speed()
     omega_ref = (wheel_speed + self.speed_gain * error) * scale
     ref = crank if self._crank_ref is None else self._crank_ref
     ref += omega_ref * self.control_dt
@@ -170,23 +170,11 @@ class RiderControl:
                                 crank + self.max_lead))
     return self._crank_ref
 
-  def target(self, command: Command) -> pose_lib.PoseTarget:
-    """The full-body pose target for a command."""
-    d = self.default
-    # The default pose's other fields, positionally (dataclasses.replace
-    # costs more than the IK's compiled part).
-    return pose_lib.PoseTarget(
-        d.pelvis + np.asarray(command.pelvis, float),
-        d.torso + np.asarray(command.torso, float), d.pelvis_pitch,
-        command.handlebar if self.has_handlebar else 0.0,
-        self.crank_target(command.wheel_speed), d.elbow_out, d.knee_out,
-        d.foot_pitch)
-
   def apply(self, command: Command) -> None:
     """Writes servo targets, brakes and the seat weld for one control step."""
     physics = self.physics
-    # `target(command)` on floats, solved in solve's one fixed joint order
-    # (that of _joint_names).
+    # The command's offsets on the default pose, as floats, solved in
+    # solve's one fixed joint order (that of _joint_names).
     px, py, pz = command.pelvis
     phi, psi, chi = command.torso
     dx, dy, dz, dphi, dpsi, dchi, pitch, elbow, knee, foot = self._default

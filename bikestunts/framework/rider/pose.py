@@ -42,7 +42,7 @@ def _ry(a):
 # ---- float 3-vector math for the solver's hot path. numpy's per-call
 # overhead dominates on 3-vectors, so `solve` works on tuples of floats.
 # A matrix is the tuple of its three columns (a frame's x, y, z axes).
-# The limb solve (`_limbs`) and what it calls are compiled with numba
+# The solve (`solve_into`) and what it calls are compiled with numba
 # (no fastmath: IEEE arithmetic and the C library's math functions, the
 # same floats as the interpreter gives; cached on disk after the first run).
 _jit = numba.njit(cache=True)
@@ -532,14 +532,16 @@ def _v3(c, k):
 
 
 @_jit
-def solve_into(c, px, py, pz, phi, psi, chi, pelvis_pitch, steer, crank, elbow_out,
-        knee_out, pitch0, out, points):  # pylint: disable=too-many-arguments
-  """The whole solve, compiled, on floats (c: `ik_constants`; then the
-  `PoseTarget` fields, pelvis and torso as three floats each): joint
-  targets into out (29: the pelvis's 3,
-  then the 13 limb joints of each side, left then right, in `_LIMB_JOINTS`
-  order) and points[side, k] (k = shoulder, elbow, grip, hip, knee, ankle,
-  pedal; elbow and grip NaN without a handlebar). Returns reachable.
+def solve_into(c, px, py, pz, phi, psi, chi, pelvis_pitch, steer, crank,  # pylint: disable=too-many-arguments
+               elbow_out, knee_out, pitch0, out, points):
+  """The whole solve, compiled, on floats.
+
+  c is `ik_constants`; then come the `PoseTarget` fields, pelvis and torso
+  as three floats each. Writes the joint targets into out (29: the pelvis's
+  3, then the 13 limb joints of each side, left then right, in
+  `_LIMB_JOINTS` order) and points[side, k] (k = shoulder, elbow, grip, hip,
+  knee, ankle, pedal; elbow and grip NaN without a handlebar). Returns
+  whether every limb reached its target.
   """
   # ---- trunk: the pelvis pitched forward, the torso turned on it.
   pelvis = (px, py, pz)
@@ -638,32 +640,33 @@ def joint_targets(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
     out: A float array of 29 to write into (a new one if None).
     points: A (2, 7, 3) array for the limb points (scratch if None).
   """
-  if constants is None:
-    constants = ik_constants(bike, geo)
   if out is None:
     out = np.empty(3 + len(_LIMB_JOINTS))
   if points is None:
     points = np.empty((2, 7, 3))
+  _solve_target(bike, geo, target, constants, out, points)
+  return out
+
+
+def _solve_target(bike, geo, target: PoseTarget, constants, out, points
+                  ) -> bool:
+  """`solve_into` for a `PoseTarget`; returns reachable."""
+  if constants is None:
+    constants = ik_constants(bike, geo)
   px, py, pz = _vec(target.pelvis)
   phi, psi, chi = _vec(target.torso)
-  solve_into(constants, px, py, pz, phi, psi, chi, float(target.pelvis_pitch),
-      float(target.steer), float(target.crank), float(target.elbow_out),
-      float(target.knee_out), float(target.foot_pitch), out, points)
-  return out
+  return solve_into(constants, px, py, pz, phi, psi, chi,
+                    float(target.pelvis_pitch), float(target.steer),
+                    float(target.crank), float(target.elbow_out),
+                    float(target.knee_out), float(target.foot_pitch), out,
+                    points)
 
 
 def solve(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
           target: PoseTarget) -> Pose:
   """Joint targets that put hands on grips and feet on pedals."""
-  constants = ik_constants(bike, geo)
   out, points = np.empty(3 + len(_LIMB_JOINTS)), np.empty((2, 7, 3))
-  px, py, pz = _vec(target.pelvis)
-  phi, psi, chi = _vec(target.torso)
-  reachable = solve_into(constants, px, py, pz, phi, psi, chi,
-                  float(target.pelvis_pitch), float(target.steer),
-                  float(target.crank), float(target.elbow_out),
-                  float(target.knee_out), float(target.foot_pitch), out,
-                  points)
+  reachable = _solve_target(bike, geo, target, None, out, points)
   values = out.tolist()
   joints = dict(pelvis_sagittal=values[0], pelvis_coronal=values[1],
                 pelvis_transverse=values[2])

@@ -39,7 +39,7 @@ class BikePhysics(mjcf.Physics):
 
   def _reload_from_data(self, data, *args, **kwargs):
     super()._reload_from_data(data, *args, **kwargs)
-    for cached in ('raw_data', 'warning_counts', '_ix'):  # of the old data
+    for cached in ('raw_data', 'warning_counts', '_ix', '_body_ids'):  # old
       self.__dict__.pop(cached, None)
 
   @functools.cached_property
