@@ -21,7 +21,6 @@ from bikestunts.framework.apps import cli
 from bikestunts.framework.apps import play
 from bikestunts.framework.rider import controllers
 from bikestunts.framework.rider import scripted
-from bikestunts.framework.sim import physics as physics_lib
 from bikestunts.framework.sim import scene as scene_lib
 from bikestunts.framework.sim import validation
 
@@ -43,14 +42,6 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
   return 0
 
 
-def _rider_physics(bike: str) -> physics_lib.BikePhysics:
-  scene = scene_lib.build(config_lib.load_config('bike', bike),
-                          config_lib.load_config('terrain', 'flat'),
-                          rider=config_lib.load_config('rider', 'adult'),
-                          decorate=False)
-  return physics_lib.BikePhysics.from_scene(scene)
-
-
 def rider_checks() -> str:
   """The rider checks (tests/test_riding.py, tests/test_momentum.py) at the
   everyday settings, as a markdown section."""
@@ -66,7 +57,7 @@ def rider_checks() -> str:
            r'max \|roll\| | max hand/foot gap |',
            '|---|---|---|---|---|---|']
   for bike in ('road', 'bmx', 'high_wheeler'):
-    r = play.ride(_rider_physics(bike), controllers.BalancePD(speed=4.0),
+    r = play.ride(scripted.make_physics(bike), controllers.BalancePD(speed=4.0),
                   duration=30.0, speed=4.0, kick_roll_rate=0.5)
     lines.append(f'| {bike} | {r.upright_s:g} s{" (fell)" if r.fell else ""}'
                  f' | {r.min_speed:.2f}–{r.max_speed:.2f} | '
