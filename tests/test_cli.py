@@ -200,6 +200,8 @@ def test_export_bad_input(capsys, tmp_path, monkeypatch, args, expected):
     (bench.main, ['stepz=20'], ["unknown option 'stepz'", 'steps']),
     (bench.main, ['steps=0'], ['steps=0', 'integer >= 1']),
     (bench.main, ['steps=abc'], ["steps='abc'", 'integer']),
+    (bench.main, ['baseline_rounds=0'], ['baseline_rounds=0', 'integer >= 1']),
+    (bench.main, ['baseline=[a,b]'], ['baseline=', 'must be a git ref']),
     (bench.main, ['sections=[rider,bogus]'], ["unknown ['bogus']",
                                               'bicycles']),
     (bench.main, ['bikes=[nosuch]'], ["unknown bike(s) ['nosuch']", 'road']),
