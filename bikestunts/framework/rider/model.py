@@ -60,7 +60,7 @@ DE_LEVA_MALE = {
 SCAPULA_MASS_PERCENT = 0.5
 
 # Table 4 of Tan et al. 2014, "balance and steering (flat)" row, N m.
-_GROUPS = ('wrist', 'elbow', 'scapula', 'shoulder', 'pelvis', 'hip', 'knee',
+GROUPS = ('wrist', 'elbow', 'scapula', 'shoulder', 'pelvis', 'hip', 'knee',
            'ankle')
 
 
@@ -339,7 +339,7 @@ def servo_gains(spec: RiderSpec, geo: Optional[RiderGeometry] = None):
   """(kp, kv, force limit) per joint group."""
   geo = geo or geometry(spec)
   out = {}
-  for group in _GROUPS:
+  for group in GROUPS:
     limit = float(getattr(spec.torque_limits, group))
     kp = limit / spec.servo_saturation
     inertia = _distal_inertia(geo, group) + spec.armature
