@@ -182,6 +182,24 @@ def test_neat_structural_mutation_grows():
   assert max(sizes) > 3
 
 
+def test_saving_state_every_generation_does_not_change_the_run():
+  # neat-python pickles its node-key counter by drawing from it; a run that
+  # checkpoints every generation must add the same hidden nodes as one
+  # that never does (and as one resumed from any of those checkpoints).
+  runs = []
+  for save in (False, True):
+    s = search.NeatSearch(neat_config(structural_mutation=True), seed=0,
+                          generations=15)
+    while not s.done:
+      candidates = s.ask()
+      s.tell([and_fitness(c, s.generation_seed) for c in candidates])
+      if save:
+        s.state_dict()
+    runs.append([neat_policy.genome_to_state(c.genome) for c in s.ask()])
+  assert max(len(g['nodes']) for g in runs[0]) > 1   # hidden nodes grew
+  assert runs[0] == runs[1]
+
+
 def test_backends_and_worker_counts_identical():
   results = []
   backends = [evaluators.SerialEvaluator(),

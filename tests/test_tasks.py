@@ -57,11 +57,19 @@ def test_every_table_3_task_has_a_config():
 
 
 def test_every_task_starts_from_task_base():
-  # conf/task_base.yaml holds what the tasks share; it is not a task.
+  # conf/task_base.yaml holds what the tasks share; it is not a task. A
+  # task may start from another task that does (a two-step first step
+  # from its stunt).
   assert 'task_base' not in TASKS
-  for name in TASKS:
+
+  def base(name):
     with open(os.path.join(config_lib.CONF_DIR, 'task', f'{name}.yaml')) as f:
-      assert yaml.safe_load(f)['defaults'][0] == '/task_base', name
+      first = yaml.safe_load(f)['defaults'][0]
+    return first if first == '/task_base' else base(
+        first[len('/task/'):])
+
+  for name in TASKS:
+    assert base(name) == '/task_base', name
 
 
 @pytest.mark.parametrize('key', ['name', 'states', 'actions', 'reward'])

@@ -20,11 +20,14 @@ captures everything needed to continue exactly.
 
 import copy
 import dataclasses
+import itertools
 import pickle
 import random
 import typing
 
 import numpy as np
+
+from bikestunts.framework.search import frozen_part
 
 STATE_VERSION = 1
 
@@ -267,10 +270,12 @@ class NeatSearch(Search):
     generations: generation limit.
     patience: see Search.
     reporters: extra neat reporters (plug-ins) to add to the population.
+    frozen: A `frozen_part.FrozenPart` (two-step learning): every genome
+      holds it exactly, from the initial population on.
   """
 
   def __init__(self, neat_config, seed, generations=50, patience=None,
-               reporters=()):
+               reporters=(), frozen=None):
     super().__init__(seed, generations, patience)
     import neat  # pylint: disable=import-outside-toplevel
     config = copy.deepcopy(neat_config)
@@ -281,6 +286,10 @@ class NeatSearch(Search):
     # Population(seed=...) reseeds global random; _with_rng confines it.
     self.population = self._with_rng(
         lambda: neat.Population(config, seed=self.seed))
+    self.frozen = frozen
+    if frozen is not None:
+      frozen_part.reserve_node_keys(frozen, self.config.genome_config)
+      self._impose_frozen(initial=True)
     self._add_reporters()
 
   @property
@@ -301,6 +310,10 @@ class NeatSearch(Search):
     finally:
       self._rng_state = random.getstate()
       random.setstate(outside)
+
+  def _impose_frozen(self, initial=False):
+    for genome in self.population.population.values():
+      self.frozen.impose(genome, self.config.genome_config, initial=initial)
 
   def _ask(self):
     population = self.population.population
@@ -325,8 +338,26 @@ class NeatSearch(Search):
     best_genome = candidates[best_index].genome
     hidden, enabled = topology(best_genome, self.config)
     self._with_rng(self.population.run, assign, 1)
+    if self.frozen is not None:  # reproduction may have changed it
+      self._impose_frozen()
     return {'species': self._evaluation.species, 'best_hidden_nodes': hidden,
             'best_enabled_connections': enabled}
+
+  def state_dict(self):
+    # neat's genome config pickles its node-key counter by drawing the next
+    # key from it, once per pickle of the config: a run that saves its state
+    # would skip keys that a run resumed from that state uses. The counter
+    # is kept out of the pickles and saved as the next key instead.
+    genome_config = self.config.genome_config
+    indexer, genome_config.node_indexer = genome_config.node_indexer, None
+    following = None if indexer is None else next(indexer)
+    try:
+      state = super().state_dict()
+    finally:
+      genome_config.node_indexer = (None if following is None
+                                    else itertools.count(following))
+    state['algo']['next_node_key'] = following
+    return state
 
   def _algo_state(self):
     # The population is pickled without reporters (they may hold writers);
@@ -339,7 +370,8 @@ class NeatSearch(Search):
       population = pickle.dumps(self.population)
     finally:
       reporter_set.reporters = kept
-    return {'population': population, 'random': self._rng_state}
+    return {'population': population, 'random': self._rng_state,
+            'frozen': self.frozen}
 
   def _load_algo_state(self, state):
     self.population = pickle.loads(state['population'])
@@ -347,6 +379,10 @@ class NeatSearch(Search):
     self.config.genome_config.innovation_tracker = (
         self.population.reproduction.innovation_tracker)
     self._rng_state = state['random']
+    if state.get('next_node_key') is not None:
+      self.config.genome_config.node_indexer = itertools.count(
+          state['next_node_key'])
+    self.frozen = state.get('frozen')
     self._add_reporters()
 
   def _relink(self):
@@ -426,16 +462,22 @@ class CmaSearch(Search):
 
 def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
                 survival_threshold=0.2, structural_mutation=True,
-                patience=None, reporters=(), genome_params=None):
+                patience=None, reporters=(), genome_params=None, freeze=None,
+                state_names=(), action_names=()):
   """Builds a NeatSearch from algo/neat*.yaml fields (Hydra `_partial_`).
 
   `genome_params` are the policy config's mutation settings
-  (conf/policy/neat.yaml, passed to `make_neat_config`).
+  (conf/policy/neat.yaml, passed to `make_neat_config`). `freeze` names a
+  first step's NEAT policy (a file with its run.yaml, or `zoo:<task>`) to
+  keep frozen in every genome (two-step learning, `frozen_part`); the app
+  supplies the task's `state_names` and `action_names` it is mapped onto.
   """
+  frozen = (None if freeze is None else frozen_part.FrozenPart.from_policy(
+      freeze, state_names, action_names))
   from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
   config = neat_policy.make_neat_config(
       num_inputs, num_outputs, pop_size=pop_size,
       survival_threshold=survival_threshold,
       structural_mutation=structural_mutation, **dict(genome_params or {}))
   return NeatSearch(config, seed, generations=generations, patience=patience,
-                    reporters=reporters)
+                    reporters=reporters, frozen=frozen)

@@ -102,7 +102,9 @@ def make_search(cfg, num_obs: int, num_actions: int):
   if _algo_kind(cfg) == 'neat':
     genome = {k: v for k, v in policy_cfg.items() if k != 'family'}
     search = make(num_inputs=num_obs, num_outputs=num_actions, seed=cfg.seed,
-                  genome_params=genome)
+                  genome_params=genome,
+                  state_names=list(plain['task']['states']),
+                  action_names=list(plain['task']['actions']))
     objective = EpisodeObjective(scene_cfg, 'neat', neat_config=search.config)
   else:
     factory = _factory(json.dumps(policy_cfg), num_obs, num_actions)
