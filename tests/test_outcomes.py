@@ -13,6 +13,7 @@ import pytest
 from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
+from bikestunts.framework.sim import terrain as terrain_lib
 from bikestunts.tasks import outcomes as outcomes_lib
 from bikestunts.tasks import rollout
 
@@ -28,7 +29,7 @@ def _build(task):
 
 
 @pytest.fixture(scope='module', params=['curb', 'endo_lift', 'pivot',
-                                        'bunny_hop'])
+                                        'bunny_hop', 'stairs'])
 def stunt(request):
   task, physics = _build(request.param)
   task.initialize_episode(physics)
@@ -54,7 +55,7 @@ def run(task, samples, fall_at=None):
   out.values = {n: 0.0 for n in out.names}
   out._yaw, out._unwrapped, out._xy0 = samples[0].yaw, 0.0, samples[0].xy
   out._runs = {'front': 0, 'rear': 0, 'both': 0}
-  out._turn0 = out._landed_at = out._climbed_at = None
+  out._turn0 = out._landed_at = out._climbed_at = out._descended_at = None
   out._was_up = False
   for k, s in enumerate(samples[1:], start=1):
     out.add(s, k * DT, upright=fall_at is None or k < fall_at)
@@ -153,10 +154,30 @@ def test_stairs_count_the_drops_the_rear_hub_passed():
   task, physics = rollout.build(OmegaConf.to_container(cfg, resolve=True))
   task.initialize_episode(physics)
   edges = task.outcomes.features['steps']['edges']
-  assert edges == pytest.approx([5.0, 5.8, 6.6, 7.4, 8.2])
-  v = run(task, [sample()] + [sample(xf=7.2, xr=6.7)] * 3)
+  x0 = terrain_lib.stairs_run_up(seed=0, run_up=5.0, run_up_jitter=0.5)
+  assert edges == pytest.approx([x0 + 0.8 * k for k in range(5)])
+  v = run(task, [sample()] + [sample(xf=x0 + 2.2, xr=x0 + 1.7)] * 3)
   assert v['steps_descended'] == 3.0
-  assert v['feature_distance_m'] == pytest.approx(5.0 - 7.2)
+  assert v['feature_distance_m'] == pytest.approx(-2.2)
+  assert v['after_stairs_s'] == 0.0
+
+
+def test_time_upright_after_the_stairs():
+  """after_stairs_s counts from the step the rear hub passed the last drop
+  (both hubs past it), to the fall."""
+  task, physics = _build('stairs')
+  task.initialize_episode(physics)
+  last = task.outcomes.features['steps']['edges'][-1]
+  traj = [sample()]
+  traj += [sample(xf=last + 0.5, xr=last - 0.49)] * 20    # front past only
+  traj += [sample(xf=last + 1.1, xr=last + 0.11)] * 200   # both past
+  traj += [sample(xf=last - 3.0, xr=last - 2.0)] * 100    # back, beside them
+  v = run(task, traj, fall_at=250)
+  assert v['steps_descended'] == 5.0
+  assert v['after_stairs_s'] == pytest.approx((249 - 21) * DT)
+  # A fall before the last drop: never descended, no time after.
+  v = run(task, traj, fall_at=15)
+  assert v['steps_descended'] == 4.0 and v['after_stairs_s'] == 0.0
 
 
 def test_time_to_the_feature_is_distance_over_speed():
@@ -179,6 +200,7 @@ GOOD = {
     'pivot': dict(rear_up_turn_deg=150.0, after_landing_s=2.0),
     'bunny_hop': dict(obstacle_passed=1.0, obstacle_touched=0.0,
                       after_landing_s=2.0, both_up_s=0.1),
+    'stairs': dict(steps_descended=5.0, after_stairs_s=2.0),
 }
 BAD = {   # each alone fails the rule
     'curb': [dict(curb_climbed=0.0), dict(after_climb_s=2.99)],
@@ -187,6 +209,7 @@ BAD = {   # each alone fails the rule
     'pivot': [dict(rear_up_turn_deg=149.0), dict(after_landing_s=1.99)],
     'bunny_hop': [dict(obstacle_passed=0.0), dict(obstacle_touched=1.0),
                   dict(after_landing_s=1.99), dict(both_up_s=0.0)],
+    'stairs': [dict(steps_descended=4.0), dict(after_stairs_s=1.99)],
 }
 
 

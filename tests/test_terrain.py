@@ -111,3 +111,29 @@ def test_stairs_go_down():
           for n in names if n.startswith('step')]
   np.testing.assert_allclose(tops, [-0.15, -0.30])
   assert model.geom_pos['ground'][2] == pytest.approx(-0.45)
+
+
+def _drops(cfg):
+  return terrain_lib.build(cfg).features['steps']['edges']
+
+
+def test_stairs_seed_draws_the_run_up_within_the_jitter():
+  base = dict(kind='stairs', run_up=5.0, run_up_jitter=0.5)
+  a, b = _drops({**base, 'seed': 3}), _drops({**base, 'seed': 3})
+  c = _drops({**base, 'seed': 4})
+  assert a == b and a != c          # same seed, same stairs; another moves them
+  runs = [terrain_lib.stairs_run_up(s, 5.0, 0.5) for s in range(50)]
+  assert 4.5 <= min(runs) < 4.6 and 5.4 < max(runs) <= 5.5
+  for edges, seed in ((a, 3), (c, 4)):   # the flight moves as one, 0.8 m treads
+    x0 = terrain_lib.stairs_run_up(seed, 5.0, 0.5)
+    np.testing.assert_allclose(edges, x0 + 0.8 * np.arange(5))
+  # No jitter: the nominal run-up whatever the seed; the built geometry
+  # (first tread's box) follows the drawn run-up.
+  assert _drops(dict(kind='stairs', seed=9)) == pytest.approx(
+      5.0 + 0.8 * np.arange(5))
+  physics = _physics(BIKES[0], {**base, 'seed': 4})
+  box = physics.named.model
+  assert (box.geom_pos['step1'][0] - box.geom_size['step1'][0]
+          == pytest.approx(c[0]))
+  assert (box.geom_pos['run_up'][0] + box.geom_size['run_up'][0]
+          == pytest.approx(c[0]))

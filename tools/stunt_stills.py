@@ -4,10 +4,14 @@
 
 For each zoo task (default: every one with phases), runs one fresh episode
 (seed `--seed`, drawn as bikestunts-eval draws its first episode) through
-`rollout.run_episode`, renders the follow camera every control step of
-the stunt's window and writes `docs/stunts/<task>.png`: a strip of six
-frames: 0.2 s before the searched phase, four across it, 1 s after it,
-each labelled with its time and phase. Prints each episode's outcomes.
+`rollout.run_episode`, keeps the state of every control step, renders the
+follow camera at the chosen ones and writes `docs/stunts/<task>.png`: a
+strip of six frames: 0.2 s before the searched phase, four across it, 1 s
+after it, each labelled with its time and phase. A task without phases
+(`stairs`, `balance_steer_bumpy`; name it) gets six frames evenly over its
+episode, or, on a terrain with a feature (a curb, an obstacle, stairs),
+over the 1.7 s from 0.2 s before the front hub reaches it (5 stairs take
+about 1.1 s). Prints each episode's outcomes.
 """
 
 from __future__ import annotations
@@ -46,21 +50,35 @@ def strip(task_name: str, seed: int) -> dict:
   cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
   task, physics = rollout.build(cfg, decorate=True)
   episode_seed = rollout.episode_seeds(seed ^ evaluate.EVAL_SALT, 1)[0]
-  frames = []   # (time, phase name, image)
-  names = [p.name for p in task.spec.phases]
+  frames = []   # (time, phase name, physics state): rendered once chosen
+  names = [p.name for p in task.spec.phases] or [task_name]
+  ahead = []    # (time, feature_distance_m) of a phase-less task
 
   def grab(t, p):
     frames.append((t.context.time, names[t.step_phase],
-                   render.frame(p, WIDTH, HEIGHT)))
+                   p.get_state().copy()))
+    if 'feature_distance_m' in t.outcomes.values:
+      ahead.append((t.context.time, t.outcomes.values['feature_distance_m']))
   episode = rollout.run_episode(task, physics, policy, episode_seed,
                                 recorder=grab)
-  searched = [k for k, p in enumerate(task.spec.phases) if p.search]
-  in_search = [t for t, n, _ in frames if names.index(n) in searched]
-  times = ([in_search[0] - 0.2]
-           + list(np.linspace(in_search[0], in_search[-1], FRAMES - 2))
-           + [min(in_search[-1] + 1.0, frames[-1][0])])
+  if task.spec.phases:
+    searched = [k for k, p in enumerate(task.spec.phases) if p.search]
+    in_search = [t for t, n, _ in frames if names.index(n) in searched]
+    times = ([in_search[0] - 0.2]
+             + list(np.linspace(in_search[0], in_search[-1], FRAMES - 2))
+             + [min(in_search[-1] + 1.0, frames[-1][0])])
+  else:
+    reached = [t for t, d in ahead if d <= 0.0]
+    start = max(reached[0] - 0.2, 0.0) if reached else 0.0
+    end = min(start + 1.7, frames[-1][0]) if reached else frames[-1][0]
+    times = list(np.linspace(start, end, FRAMES))
   chosen = [min(frames, key=lambda f, t=t: abs(f[0] - t)) for t in times]
-  images = [_label(img, f't={t:.2f}s {n}') for t, n, img in chosen]
+  images = []
+  for t, n, state in chosen:   # a frame a step was 0.7 s on the bumpy field
+    physics.set_state(state)
+    physics.forward()
+    images.append(_label(render.frame(physics, WIDTH, HEIGHT),
+                         f't={t:.2f}s {n}'))
   out = os.path.join(ROOT, 'docs', 'stunts', f'{task_name}.png')
   imageio.imwrite(out, np.concatenate(images, axis=1))
   return dict(task=task_name, png=os.path.relpath(out, ROOT),

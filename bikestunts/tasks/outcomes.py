@@ -24,7 +24,8 @@ tire (`BikePhysics.tire_height`); a tire is *up* at 2 cm or more.
 | obstacle_passed | both hubs beyond the obstacle (0 or 1) |
 | feature_distance_m | front hub's distance to the curb face, obstacle centre or first drop (along x; negative once past), m |
 | feature_time_s | feature_distance_m over the forward speed (at least 0.1 m/s): when the front hub gets there at this speed, s |
-| steps_descended | drops of the stairs that both hubs have passed upright |
+| steps_descended | drops of the stairs that both hubs have passed upright (riding back beside them does not undo it) |
+| after_stairs_s | time upright since both hubs passed the last drop, s |
 """
 
 from __future__ import annotations
@@ -50,7 +51,7 @@ _AHEAD = ('feature_distance_m', 'feature_time_s')
 BY_FEATURE = {
     'curb': ('front_climbed', 'curb_climbed', 'after_climb_s', *_AHEAD),
     'obstacle': ('obstacle_touched', 'obstacle_passed', *_AHEAD),
-    'steps': ('steps_descended', *_AHEAD),
+    'steps': ('steps_descended', 'after_stairs_s', *_AHEAD),
 }
 ALL = COMMON + tuple(dict.fromkeys(n for v in BY_FEATURE.values() for n in v))
 
@@ -125,6 +126,7 @@ class Outcomes:
     self._was_up = False
     self._landed_at = None
     self._climbed_at = None
+    self._descended_at = None
     self.last = first
 
   def measure(self, physics, contacts=None, context=None) -> 'Sample':
@@ -235,7 +237,12 @@ class Outcomes:
     steps = self.features.get('steps')
     if steps and upright:
       rear = min(m.hub_x.values())
-      v['steps_descended'] = float(sum(rear > e for e in steps['edges']))
+      v['steps_descended'] = max(v['steps_descended'], float(
+          sum(rear > e for e in steps['edges'])))   # riding back beside
+      if self._descended_at is None and rear > steps['edges'][-1]:
+        self._descended_at = time
+      if self._descended_at is not None:
+        v['after_stairs_s'] = time - self._descended_at
     x0 = steps['edges'][0] if steps else (curb or obstacle or {}).get('x')
     if x0 is not None:
       v['feature_distance_m'] = x0 - m.hub_x[front]

@@ -12,8 +12,13 @@ task:
   actions: [steer_rate]
   reward:
     - {term: upright}
-    - {term: inverse, state: handlebar_error, weight: 0.05, eps: 0.1}
+    # balance_steer's tracking weight: with 0.05 / (|e| + 0.1) the rider
+    # balanced but 22% of episodes missed the 0.08 rad mean error (78%).
+    - {term: inverse, state: handlebar_error, weight: 0.2, eps: 0.05}
   initial: {speed: 4.0, speed_noise: 0.5, roll_noise: 0.03, roll_rate_noise: 0.3}
   commands:
     handlebar: {kind: piecewise, value: 0.0, low: -0.2, high: 0.2, hold: [2.0, 4.0], start: 1.0}
+  # Success: upright for the whole horizon (10 s) and a mean |handlebar
+  # error| of at most 0.08 rad. Evaluate on a field the run did not train on:
+  # bikestunts-eval ... terrain.seed=7.
   success: {max_mean_abs: {handlebar_error: 0.08}}

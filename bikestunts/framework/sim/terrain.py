@@ -172,15 +172,27 @@ def bumpy(name: str = 'bumpy', seed: int = 0, resolution: float = 0.2,
   return Arena(model, start_height=float(lo))
 
 
+def stairs_run_up(seed: int = 0, run_up: float = 5.0,
+                  run_up_jitter: float = 0.0) -> float:
+  """x of the first drop of `stairs`, m: `run_up` plus an offset drawn from
+  U(-run_up_jitter, run_up_jitter) with `seed` (same seed, same stairs)."""
+  offset = np.random.default_rng(seed).uniform(-1.0, 1.0) * run_up_jitter
+  return float(run_up + offset)
+
+
 def stairs(name: str = 'stairs', count: int = 5, height: float = 0.15,
            depth: float = 0.8, run_up: float = 5.0,
-           width: float = 6.0) -> Arena:
+           width: float = 6.0, seed: int = 0,
+           run_up_jitter: float = 0.0) -> Arena:
   """A staircase going DOWN along +x (figure 4 of the paper).
 
-  The cycle starts on a flat run-up at height 0; at x = run_up the first of
-  `count` drops of `height` m; the treads between drops are `depth` m long;
-  after the last drop a level plane continues at -count * height.
+  The cycle starts on a flat run-up at height 0; at x = `stairs_run_up(seed,
+  run_up, run_up_jitter)` (run_up ± run_up_jitter, drawn with `seed`; so a
+  held-out seed puts the stairs elsewhere) the first of `count` drops of
+  `height` m; the treads between drops are `depth` m long; after the last
+  drop a level plane continues at -count * height.
   """
+  run_up = stairs_run_up(seed, run_up, run_up_jitter)
   model = _base(name)
   _material(model, 'stone', [0.55, 0.55, 0.52], [0.6, 0.6, 0.57],
             repeat=(2, 2), mark='edge', markrgb=[0.4, 0.4, 0.38])
