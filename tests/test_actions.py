@@ -210,3 +210,26 @@ def test_front_brake_torque_reaches_the_front_wheel(scenes, u):
   expected = FRONT_BRAKE['road'] * (min(u, 1.0) + 1.0) / 2
   assert friction == pytest.approx(expected, abs=1e-9)
   assert physics.brake_limit('front') == FRONT_BRAKE['road'] == 150.0
+
+
+def test_wheel_speed_min_lets_the_rider_pedal_backward():
+  """task.rider.wheel_speed_min (< 0) lowers the wheel-speed target's
+  bound (the unicycle's start from rest pedals backward); the default
+  stays 0 (test_integrated_target_stays_within_its_bounds)."""
+  physics = scripted.make_physics('unicycle')
+  spec = base.TaskSpec.from_config(dict(
+      name='pedal_back', states=['rear_wheel_speed'], actions=['rear_accel'],
+      reward=[{'term': 'upright'}], control_dt=DT,
+      rider={'wheel_speed_min': -0.5},
+      initial={'speed': 0.0, 'speed_noise': 0.0, 'roll_noise': 0.0,
+               'roll_rate_noise': 0.0}))
+  task = base.BikeTask(spec, random=0)
+  task.check(physics)
+  task.initialize_episode(physics)
+  assert task.targets.wheel_speed == 0.0
+  for _ in range(30):  # -4 m/s² for 0.3 s: -1.2 m/s, held at -0.5
+    task.before_step(np.array([-1.0]), physics)
+    physics.step(task.control.substeps)
+    task.after_step(physics)
+  assert task.targets.wheel_speed == pytest.approx(-0.5, abs=1e-12)
+  assert physics.rear_wheel_speed() < -0.1  # the wheel rolls backward

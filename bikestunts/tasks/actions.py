@@ -35,6 +35,9 @@ class Targets:
   pelvis: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
   torso: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
   seated: Optional[bool] = None
+  # Lowest wheel-speed target rear_accel/front_accel can reach, m/s (< 0:
+  # pedalling backward, e.g. a unicycle's start; task.rider.wheel_speed_min).
+  wheel_speed_min: float = WHEEL_SPEED_LIMIT[0]
 
   def command(self) -> rider_control.Command:
     return rider_control.Command(
@@ -77,7 +80,7 @@ def _steer_rate(t: Targets, v: float, dt: float) -> None:
 
 def _accelerate(t: Targets, v: float, dt: float) -> None:
   t.wheel_speed = float(np.clip((t.wheel_speed or 0.0) + v * dt,
-                                *WHEEL_SPEED_LIMIT))
+                                t.wheel_speed_min, WHEEL_SPEED_LIMIT[1]))
 
 
 def _front_brake(t: Targets, v: float, dt: float) -> None:

@@ -1,6 +1,11 @@
 # @package _global_
 # Riding a unicycle (balance-driven): pedalling for fore-aft balance,
 # twisting the upper body (χ) to steer and keep lateral balance.
+# `bikestunts-train task=unicycle` (NEAT, 20 generations,
+# conf/task_algo/unicycle_neat.yaml) is zoo:unicycle: 77% of 100 fresh
+# episodes (seeds 0 and 1) up 10 s within 0.3 m/s of the desired speed;
+# each fall looked at (5 in 20 episodes) came with the torso twist at its
+# 0.7 rad bound (docs/stunts.md).
 defaults:
   - /task_base
   - override /bike: unicycle
@@ -23,7 +28,13 @@ task:
   actions: [rear_accel, torso_transverse_rate]
   reward:
     - {term: upright}
-    - {term: inverse, state: rear_wheel_speed_error, weight: 0.05, eps: 0.1}
+    # Weight 0.5 (up to 5 a step at Δv = 0): at 0.05 the search balanced
+    # 100% of episodes but rode at 2.5 m/s (mean |Δv| 0.55 m/s, no success).
+    - {term: inverse, state: rear_wheel_speed_error, weight: 0.5, eps: 0.1}
   initial: {speed: 2.0, speed_noise: 0.2, roll_noise: 0.02, roll_rate_noise: 0.2}
   commands:
     rear_wheel_speed: {kind: constant, value: 2.0}
+  # Success: upright the whole 10 s and a mean |rear wheel speed error| of
+  # at most 0.3 m/s (the state is a linear speed, m/s: tasks/states.py).
+  success:
+    max_mean_abs: {rear_wheel_speed_error: 0.3}
