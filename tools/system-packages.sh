@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Debian/Ubuntu packages the tests need beyond pip: EGL and Mesa for headless
-# rendering (videos and stills). Installs them with apt-get when missing
-# (as root, or through sudo); does nothing when they are there.
+# rendering (videos and stills), Xvfb and xdotool for the interactive
+# viewer's test (a virtual screen and key events). Installs them with
+# apt-get when missing (as root, or through sudo); does nothing when they
+# are there.
 set -euo pipefail
-pkgs="libegl1 libegl-mesa0 libgl1-mesa-dri"
+pkgs="libegl1 libegl-mesa0 libgl1-mesa-dri xvfb xdotool"
 if dpkg -s $pkgs >/dev/null 2>&1; then
   exit 0
 fi

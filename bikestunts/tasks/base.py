@@ -379,10 +379,6 @@ class BikeTask(base.Task):
     if self.control is None or self.control.physics is not physics:
       self._bind(physics)
     self.control.reset()
-    horizon_s = spec.horizon * spec.control_dt
-    self._schedules = {k: s.sample(rng, horizon_s)
-                       for k, s in spec.commands.items()}
-    self._cursors = [[k, s, 0] for k, s in self._schedules.items()]
     # D perturbs the start, not the task: the rider pedals toward the
     # nominal speed (a perturbed target would change, episode by episode, the
     # lean a turn needs, which the states do not show).
@@ -390,7 +386,49 @@ class BikeTask(base.Task):
     for key in ('pelvis', 'torso'):
       if key in rider:
         rider[key] = np.array(rider[key], float)
-    self.targets = actions_lib.Targets(**rider)
+    self._begin(physics, actions_lib.Targets(**rider), 0)
+
+  def continue_ride(self, physics: physics_lib.BikePhysics,
+                    targets: actions_lib.Targets,
+                    control: rider_control.RiderControl,
+                    phase: int = 0) -> None:
+    """Starts this task on a ride in progress, without a reset.
+
+    The interactive ride hands the rider from one task to the next (the
+    balance task, a stunt, the balance task again): the task takes over
+    the physics as it is, the ride's rider targets (with this task's
+    `rider` settings, e.g. standing) and control layer, and starts its
+    clock, outcomes and commands at 0 in phase `phase` (the start settings
+    of the phases before it are applied first).
+    """
+    if self.control is None or self.control.physics is not physics:
+      self._bind(physics)
+    self.control = control
+    for key, value in self.spec.rider.items():
+      setattr(targets, key, np.array(value, float)
+              if key in ('pelvis', 'torso') else value)
+    self._begin(physics, targets, phase)
+
+  def set_command(self, name: str, value: float) -> None:
+    """Holds user command `name` at `value` from now on (the
+    interactive ride's keys replace the task's schedule)."""
+    for cursor in self._cursors:
+      if cursor[0] == name:
+        cursor[1], cursor[2] = [(0.0, float(value))], 0
+        self.context.desired[name] = float(value)
+        return
+    raise KeyError(f'task {self.spec.name!r} has no command {name!r}; its '
+                   f'commands: {sorted(self.spec.commands)}')
+
+  def _begin(self, physics: physics_lib.BikePhysics,
+             targets: actions_lib.Targets, phase: int) -> None:
+    """What an episode starts with, from the physics as it is now."""
+    spec, rng, init = self.spec, self.random, self.spec.initial
+    horizon_s = spec.horizon * spec.control_dt
+    self._schedules = {k: s.sample(rng, horizon_s)
+                       for k, s in spec.commands.items()}
+    self._cursors = [[k, s, 0] for k, s in self._schedules.items()]
+    self.targets = targets
     self.context = states_lib.Context(
         pelvis0=states_lib.pelvis_position(physics),
         torso0=states_lib.torso_angles(physics))
@@ -405,11 +443,11 @@ class BikeTask(base.Task):
     self._final_sums = [0.0] * len(self._final)
     self._values = self._measure(physics)
     self.outcomes.reset(physics)
-    self.phase, self.phase_start, self.done = 0, 0.0, False
-    self.step_phase = 0
+    self.phase, self.phase_start, self.done = phase, 0.0, False
+    self.step_phase = phase
     self.applied = np.full(len(self._all_actions), np.nan)
-    if self._phases:
-      phases_lib.apply_start(self._phases[0], self.targets, init.speed,
+    for k in range(phase + 1 if self._phases else 0):
+      phases_lib.apply_start(self._phases[k], self.targets, init.speed,
                              physics)
       for frozen in {id(f): f for fs in self._phase_frozen for f in fs
                      }.values():

@@ -1,0 +1,265 @@
+"""The interactive ride: high-level commands drive the learned policies.
+
+A person (bikestunts-ride) or a script (a course) gives only what the
+paper's joystick gave: the desired handlebar angle, the desired speed, and
+when to start a stunt. The zoo's `balance_steer` policy balances and steers
+between stunts; a stunt is a zoo policy of a phased task, run from the
+ride as it is (`BikeTask.continue_ride`) and handing back to the balance
+policy when its last phase ends. Each control step is the step the search
+and `bikestunts-eval` run (`BikeTask.before_step`, the physics substeps,
+`after_step`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from typing import Dict, List, Optional, Tuple, Union
+
+import numpy as np
+import yaml
+
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.sim import names as names_lib
+from bikestunts.policies import base as policy_base
+from bikestunts.policies import zoo
+from bikestunts.tasks import base as task_lib
+from bikestunts.tasks import outcomes as outcomes_lib
+from bikestunts.tasks import rollout
+
+BALANCE = 'balance_steer'
+HANDLEBAR_LIMIT = 0.3       # rad: the commanded angles balance_steer learned (±0.2)
+SPEED_LIMITS = (2.0, 6.0)   # m/s: the desired speeds offered
+MAX_START_ROLL = 0.1        # rad: stunts start from an upright bike
+GUST_FORCE = 120.0          # N, sideways on the rider's torso and the frame
+GUST_DURATION = 1.0         # s
+# A first phase that ends on the terrain feature ahead is the approach: on
+# a terrain with that feature a key press arms the stunt (the approach
+# rides on to the distance the stunt was learned from, which no key press
+# can hit to the centimetre); elsewhere the approach (with its start
+# settings, e.g. the bunny hop's coasting) lasts APPROACH_S.
+_APPROACH_SIGNALS = ('feature_distance_m', 'feature_time_s')
+APPROACH_S = 1.0
+
+
+@dataclasses.dataclass
+class Stunt:
+  """A zoo stunt the ride can start.
+
+  Attributes:
+    name: Its zoo (task) name.
+    task: Its task, bound to the ride's physics when first run.
+    policy: Its searched policy.
+    phase: The phase a key press starts it in.
+    speeds: (low, high) speeds it was trained from, m/s.
+    approach: The approach's end {signal, below} when the stunt is armed
+      (phase 0 ends on the feature ahead), else None.
+  """
+  name: str
+  task: task_lib.BikeTask
+  policy: policy_base.Policy
+  phase: int
+  speeds: Tuple[float, float]
+  approach: Optional[dict] = None
+
+
+def _run_config(name: str) -> dict:
+  with open(os.path.join(os.path.dirname(zoo.path(name)), 'run.yaml')) as f:
+    return yaml.safe_load(f)
+
+
+def available_stunts(bike: str) -> List[str]:
+  """The zoo stunts (tasks with phases) trained on this cycle."""
+  out = []
+  for name in zoo.names():
+    run = _run_config(name)
+    if run['task'].get('phases') and run['bike']['name'] == bike:
+      out.append(name)
+  return out
+
+
+class Ride:
+  """The balance policy and the zoo stunts on one scene.
+
+  Args:
+    bike: Name of a conf/bike config.
+    terrain: Name of a conf/terrain config, or a terrain config.
+    seed: Draws the start (speed, lean) as the balance task draws it.
+    stunts: Zoo stunts to offer (default: every one trained on this bike
+      whose phases the terrain can end).
+  """
+
+  def __init__(self, bike: str = 'road', terrain: Union[str, dict] = 'flat',
+               seed: int = 0, stunts: Optional[List[str]] = None):
+    cfg = _run_config(BALANCE)
+    cfg['bike'] = config_lib.load_config('bike', bike)
+    cfg['terrain'] = (config_lib.load_config('terrain', terrain)
+                      if isinstance(terrain, str) else dict(terrain))
+    self.task, self.physics = rollout.build(cfg, decorate=True)
+    self.task.report_outcomes = True   # distances to the terrain ahead
+    self.policy = policy_base.load(zoo.path(BALANCE))
+    self.stunts: Dict[str, Stunt] = {}
+    self.unavailable: Dict[str, str] = {}
+    for name in (available_stunts(bike) if stunts is None else stunts):
+      self._add_stunt(name)
+    body = self.physics.model.jnt_bodyid[self.physics.root_joint_id()]
+    torso = self.physics.model.name2id(names_lib.RIDER_PREFIX + 'torso',
+                                       'body')
+    self._gust_bodies = (int(body), int(torso))
+    self.reset(seed)
+
+  def _add_stunt(self, name: str) -> None:
+    run = _run_config(name)
+    spec = task_lib.TaskSpec.from_config(run['task'])
+    features = outcomes_lib.names(self.physics.scene.arena.features)
+    phase, approach = 0, None
+    first = spec.phases[0].end if spec.phases else {}
+    if first.get('signal') in _APPROACH_SIGNALS:
+      if first['signal'] in features:
+        approach = dict(first)
+      else:
+        spec.phases = [dataclasses.replace(spec.phases[0],
+                                           end={'time': APPROACH_S}),
+                       *spec.phases[1:]]
+    task = task_lib.BikeTask(spec)
+    missing = [p.end['signal'] for p in spec.phases[phase:]
+               if 'signal' in p.end and p.end['signal'] not in features]
+    if missing:
+      self.unavailable[name] = (f'needs terrain with {missing} (this '
+                                'terrain has none)')
+      return
+    init = spec.initial
+    self.stunts[name] = Stunt(
+        name, task, policy_base.load(zoo.path(name)), phase,
+        (init.speed - 2 * init.speed_noise, init.speed + 2 * init.speed_noise),
+        approach)
+
+  # ---- commands -------------------------------------------------------------
+  def reset(self, seed: int = 0) -> None:
+    """A new start: the balance policy rides, commands at their defaults."""
+    self.task._random = np.random.RandomState(seed)  # pylint: disable=protected-access
+    self.task.initialize_episode(self.physics)
+    self.active = self.task
+    self.active_policy = self.policy
+    self.stunt: Optional[str] = None
+    self.handlebar = 0.0
+    self.speed = float(self.task.spec.initial.speed)
+    self.task.set_command('handlebar', 0.0)
+    self.task.targets.wheel_speed = self.speed
+    self.time = 0.0
+    self.fallen = False
+    self.message = 'riding'
+    self.performed: List[str] = []   # stunts that ended all phases upright
+    self.outcomes: Dict[str, Dict[str, float]] = {}  # each one's last run
+    self._gust_until = -1.0
+
+  def steer(self, delta: float) -> None:
+    """Changes the desired handlebar angle by `delta` rad."""
+    self.handlebar = float(np.clip(self.handlebar + delta, -HANDLEBAR_LIMIT,
+                                   HANDLEBAR_LIMIT))
+    self.task.set_command('handlebar', self.handlebar)
+
+  def set_handlebar(self, angle: float) -> None:
+    """Sets the desired handlebar angle, rad."""
+    self.steer(angle - self.handlebar)
+
+  def change_speed(self, delta: float) -> None:
+    """Changes the desired speed by `delta` m/s (the rider pedals to it)."""
+    self.speed = float(np.clip(self.speed + delta, *SPEED_LIMITS))
+    if self.stunt is None:
+      self.task.targets.wheel_speed = self.speed
+
+  def gust(self) -> None:
+    """A sideways gust on the rider and the bike for GUST_DURATION s."""
+    self._gust_until = self.time + GUST_DURATION
+    self.message = 'gust'
+
+  def start_stunt(self, name: str) -> Tuple[bool, str]:
+    """Starts a stunt if its start conditions hold.
+
+    Returns:
+      (started, message): the message says why not (riding speed, a wheel
+      up, another stunt running, not available here).
+    """
+    if name not in self.stunts:
+      why = self.unavailable.get(name, 'not in the zoo for this cycle')
+      return self._say(False, f'{name}: {why}')
+    if self.fallen:
+      return self._say(False, f'{name}: fallen (reset first)')
+    if self.stunt is not None:
+      return self._say(False, f'{name}: {self.stunt} is running')
+    stunt = self.stunts[name]
+    speed = self.physics.forward_speed()
+    low, high = stunt.speeds
+    if not low <= speed <= high:
+      return self._say(False, f'{name}: needs {low:.1f}-{high:.1f} m/s '
+                              f'(now {speed:.1f})')
+    heights = [self.physics.tire_height(w) for w in ('rear_wheel',
+                                                     'front_wheel')]
+    if max(heights) >= outcomes_lib.UP:
+      return self._say(False, f'{name}: needs both wheels down')
+    if abs(self.physics.roll()) > MAX_START_ROLL:
+      return self._say(False, f'{name}: needs the bike upright (leaning '
+                              f'{math.degrees(self.physics.roll()):.0f} deg)')
+    if stunt.approach is not None:
+      ahead = self.task.outcomes.values.get(stunt.approach['signal'], 0.0)
+      if not ahead > stunt.approach['below']:
+        return self._say(False, f'{name}: no {stunt.approach["signal"][:-2]}'
+                                f' ahead beyond {stunt.approach["below"]:g}')
+    stunt.task.continue_ride(self.physics, self.task.targets,
+                             self.task.control, stunt.phase)
+    if hasattr(stunt.policy, 'reset'):
+      stunt.policy.reset()
+    self.active, self.active_policy, self.stunt = stunt.task, stunt.policy, name
+    return self._say(True, f'{name}!' if stunt.approach is None
+                     else f'{name}: armed')
+
+  def _say(self, ok: bool, message: str) -> Tuple[bool, str]:
+    self.message = message
+    return ok, message
+
+  # ---- stepping -------------------------------------------------------------
+  def step(self) -> None:
+    """One control step of the active task (nothing once fallen)."""
+    if self.fallen:
+      self.time += self.task.spec.control_dt   # the clock runs on
+      return
+    task = self.active
+    xfrc = self.physics.raw_data.xfrc_applied
+    force = GUST_FORCE if self.time < self._gust_until else 0.0
+    for body in self._gust_bodies:
+      xfrc[body, 1] = force * 0.5
+    action = self.active_policy.act(task.policy_time,
+                                    task.observation_vector())
+    task.before_step(action, self.physics)
+    try:
+      task.control.advance()
+    except Exception:  # pylint: disable=broad-except
+      task.diverged = True
+    if not task.diverged:
+      task.after_step(self.physics)
+    self.time += task.spec.control_dt
+    if task.fallen or task.diverged:
+      self.fallen = True
+      self.message = 'fell' if task.fallen else 'simulation diverged'
+      return
+    if self.stunt is not None and task.done:
+      self.performed.append(self.stunt)
+      self.outcomes[self.stunt] = dict(task.outcomes.values)
+      self.message = f'{self.stunt} done'
+      self.stunt = None
+      self.task.continue_ride(self.physics, self.task.targets,
+                              self.task.control)
+      self.task.set_command('handlebar', self.handlebar)
+      self.task.targets.wheel_speed = self.speed
+      self.active, self.active_policy = self.task, self.policy
+
+  def status(self) -> Dict[str, float]:
+    """What the screen shows and a course logs."""
+    return dict(time=self.time, speed=self.physics.forward_speed(),
+                desired_speed=self.speed, handlebar=self.handlebar,
+                heading_deg=math.degrees(self.physics.yaw()),
+                yaw_rate=self.physics.yaw_rate(),
+                stunt=self.stunt or '', fallen=self.fallen,
+                message=self.message, performed=list(self.performed))

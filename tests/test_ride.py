@@ -1,0 +1,223 @@
+"""The interactive ride: commands steer the learned balance policy, zoo
+stunts start from the ride and hand back to it, and bikestunts-ride runs in
+a real window (Xvfb), driven by key events."""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from bikestunts.framework import config as config_lib
+from bikestunts.framework.ride import controller
+
+
+def ride_for(ride, seconds, each=None):
+  for _ in range(int(round(seconds / 0.01))):
+    if each:
+      each(ride)
+    ride.step()
+
+
+@pytest.fixture(scope='module')
+def road():
+  return controller.Ride('road', 'flat', seed=2)
+
+
+@pytest.fixture(scope='module')
+def curb():
+  # The curb 7 m ahead: time to slow to the curb lift's speeds first (from
+  # 9 m, 2 of 3 seeds fall: docs/interactive.md).
+  terrain = dict(config_lib.load_config('terrain', 'curb'), distance=7.0)
+  return controller.Ride('road', terrain, seed=2)
+
+
+@pytest.fixture(scope='module')
+def bmx():
+  return controller.Ride('bmx', 'flat', seed=2)
+
+
+@pytest.mark.parametrize('angle', [0.15, -0.15])
+def test_the_handlebar_command_turns_the_rider_that_way(road, angle):
+  road.reset(seed=3)
+  ride_for(road, 0.5)
+  road.set_handlebar(angle)
+  ride_for(road, 1.0)
+  heading = road.status()['heading_deg']
+  assert not road.fallen
+  # balance_steer follows the command: a left (positive) angle turns left.
+  assert np.sign(heading) == np.sign(angle) and abs(heading) > 5, heading
+
+
+def test_the_speed_command_changes_the_pedalling(road):
+  road.reset(seed=3)
+  road.change_speed(-1.0)
+  ride_for(road, 3.0)
+  assert road.status()['speed'] == pytest.approx(3.0, abs=0.25)
+  assert road.speed == 3.0 and not road.fallen
+
+
+def test_the_curb_lift_climbs_the_curb_from_the_ride(curb):
+  road = curb
+  road.reset(seed=4)
+  road.change_speed(-1.0)   # the curb stunt was learned from 2.5-3.5 m/s
+
+  ride_for(road, 0.5)
+  # The key arms the lift: the stunt's approach rides on to the curb
+  # distance it was learned from (1.2 m), then lifts.
+  assert road.start_stunt('curb') == (True, 'curb: armed')
+  ride_for(road, 8.0)
+  stunt = road.stunts['curb'].task
+  assert road.performed == ['curb'] and not road.fallen
+  assert stunt.outcomes.values['curb_climbed'] == 1.0
+  assert road.stunt is None and road.active is road.task   # handed back
+
+
+def test_a_stunt_is_refused_when_its_start_conditions_do_not_hold(curb, bmx):
+  road = curb
+  road.reset(seed=4)
+  ride_for(road, 0.5)
+  ok, message = road.start_stunt('curb')   # the start is at 4 ± 0.5 m/s
+  assert not ok and message.startswith('curb: needs 2.5-3.5 m/s (now ')
+  assert road.message == message and road.stunt is None
+  ok, message = road.start_stunt('bunny_hop')
+  assert not ok and message == 'bunny_hop: not in the zoo for this cycle'
+  assert bmx.unavailable == {} and 'curb' not in bmx.stunts
+
+
+def test_a_stunt_needing_a_terrain_feature_is_not_offered_without_it(road):
+  ride = road
+  assert 'curb' not in ride.stunts
+  assert ride.unavailable['curb'].startswith("needs terrain with "
+                                             "['curb_climbed']")
+
+
+def test_the_bunny_hop_leaves_the_ground_and_rides_on(bmx):
+  bmx.reset(seed=5)
+  ride_for(bmx, 1.5)
+  assert bmx.start_stunt('bunny_hop') == (True, 'bunny_hop!')
+  ride_for(bmx, 6.0)
+  hop = bmx.stunts['bunny_hop'].task.outcomes.values
+  assert bmx.performed == ['bunny_hop'] and not bmx.fallen
+  assert hop['both_up_s'] >= 0.05 and hop['max_clearance_m'] > 0.1
+
+
+def test_a_gust_pushes_the_rider_who_stays_up(bmx):
+  def max_sideways(gust):
+    bmx.reset(seed=6)
+    ride_for(bmx, 1.0)
+    if gust:
+      bmx.gust()
+    ys = []
+    ride_for(bmx, 3.0,
+             lambda r: ys.append(abs(r.physics.frame_position()[1])))
+    return max(ys)
+
+  calm, windy = max_sideways(False), max_sideways(True)
+  # Measured: 0.10 m calm, 2.1 m in the gust (and 14 deg off course).
+  assert calm < 0.3 and windy > 1.0, (calm, windy)
+  assert not bmx.fallen
+
+
+def test_joystick_events_steer_set_the_speed_and_start_stunts(bmx, tmp_path):
+  from bikestunts.framework.ride import viewer
+  device = tmp_path / 'js0'
+  event = viewer.Joystick.EVENT
+  device.write_bytes(b''.join([
+      event.pack(0, -32767, 0x02, 0),      # axis 0 full left
+      event.pack(1, 0, 0x02, 1),           # axis 1 centred: mid speed
+      event.pack(2, 1, 0x01 | 0x80, 1),    # button 1 (initial state): hop
+  ]))
+  bmx.reset(seed=5)
+  session = viewer.Session(bmx)
+  session.joystick(viewer.Joystick(str(device)))
+  assert bmx.handlebar == pytest.approx(controller.HANDLEBAR_LIMIT)
+  assert bmx.speed == pytest.approx(4.0)
+  assert bmx.stunt == 'bunny_hop'
+
+
+# ---- the window ---------------------------------------------------------------
+
+def _xdotool(display, *args):
+  return subprocess.run(['xdotool', *args], env=dict(os.environ,
+                                                     DISPLAY=display),
+                        capture_output=True, text=True)
+
+
+@pytest.fixture
+def xvfb():
+  if not (shutil.which('Xvfb') and shutil.which('xdotool')):
+    pytest.skip('Xvfb and xdotool are not installed '
+                '(tools/system-packages.sh installs them)')
+  display = ':93'
+  server = subprocess.Popen(['Xvfb', display, '-screen', '0', '1024x768x24'],
+                            stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+  time.sleep(1.0)
+  yield display
+  server.terminate()
+  server.wait()
+
+
+def _window(display, proc, timeout=120.0):
+  deadline = time.time() + timeout
+  while time.time() < deadline and proc.poll() is None:
+    found = _xdotool(display, 'search', '--name', 'MuJoCo').stdout.split()
+    if found:
+      return found[0]
+    time.sleep(0.5)
+  proc.kill()
+  out, err = proc.communicate()
+  raise AssertionError(f'no viewer window appeared: {out[-500:]} {err[-2000:]}')
+
+
+@pytest.mark.slow
+def test_ride_in_a_window_turns_hops_and_stays_up(xvfb, tmp_path,
+                                                  monkeypatch):
+  import mss
+  import mss.tools
+  log = tmp_path / 'ride.json'
+  proc = subprocess.Popen(
+      [sys.executable, '-m', 'bikestunts.framework.apps.ride', 'bike=bmx',
+       'duration=12', f'log={log}'],
+      env=dict(os.environ, DISPLAY=xvfb), stdout=subprocess.PIPE,
+      stderr=subprocess.PIPE, text=True)
+  window = _window(xvfb, proc)
+  time.sleep(1.5)
+  _xdotool(xvfb, 'key', '--window', window, 'h')   # hop from straight riding
+  time.sleep(4.0)
+  for _ in range(3):                                # then turn left
+    _xdotool(xvfb, 'key', '--window', window, 'Left')
+    time.sleep(0.2)
+  time.sleep(2.0)
+  shot = tmp_path / 'ride.png'
+  monkeypatch.setenv('DISPLAY', xvfb)
+  with mss.MSS() as screen:
+    image = screen.grab(screen.monitors[1])
+    mss.tools.to_png(image.rgb, image.size, output=str(shot))
+  try:
+    out, err = proc.communicate(timeout=240)
+  except subprocess.TimeoutExpired:
+    proc.send_signal(signal.SIGUSR1)   # the app dumps its threads' stacks
+    time.sleep(2)
+    proc.kill()
+    out, err = proc.communicate()
+    raise AssertionError(f'bikestunts-ride did not end: {out[-1000:]} '
+                         f'{err[-3000:]}')
+  assert proc.returncode == 0, err
+  result = json.loads(out.strip().splitlines()[-1])
+  assert json.load(open(log)) == result
+  actions = [e['action'] for e in result['events']]
+  assert actions == ['bunny_hop'] + ['steer'] * 3, result['events']
+  assert result['events'][0]['message'] == 'bunny_hop!'
+  assert result['handlebar'] == pytest.approx(0.15)
+  assert result['yaw_rate'] > 0.2             # turning left, rad/s
+  assert result['performed'] == ['bunny_hop']  # hopped and handed back
+  assert not result['fallen']
+  pixels = np.frombuffer(image.rgb, np.uint8).reshape(-1, 3)
+  assert pixels.std(axis=0).min() > 10          # a rendered scene, not blank
