@@ -15,7 +15,9 @@ from bikestunts.framework.search import evaluators
 # A few fresh episodes per zoo task (the eval seed is not the training's),
 # and the share of them that must succeed.
 CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
-          'pivot_balance': (4, 0.75), 'bunny_hop': (6, 0.5)}
+          'pivot_balance': (4, 0.75), 'bunny_hop': (6, 0.5),
+          'balance_steer_bumpy': (4, 0.75), 'stairs': (4, 1.0),
+          'high_wheeler': (4, 1.0), 'unicycle': (6, 0.5)}
 
 
 def test_every_zoo_entry_is_checked_and_complete():

@@ -7,12 +7,12 @@ defaults:
   - override /terrain: flat
 
 rider:
-  torque_limits:   # Table 4, wheelie (N m; the rest as in task_base)
-    wrist: 10.0
-    elbow: 100.0
-    scapula: 100.0
-    shoulder: 150.0
-    knee: 100.0
+  torque_limits:   # Table 4, wheelie (N m; the rest as in task_base), but
+    wrist: 10.0    # the knees: with the paper's 100 N m our legs cannot
+    elbow: 100.0   # pedal the BMX's front wheel up (10 cm at most, full
+    scapula: 100.0 # pedalling for 0.3-0.8 s); with the 500 N m of the other
+    shoulder: 150.0  # adult rows, 0.57 m (docs/stunts.md, wheelie)
+    knee: 500.0
     ankle: 60.0
 
 task:
@@ -21,7 +21,10 @@ task:
   actions: [rear_accel, torso_coronal_rate]
   reward:
     - {term: upright}
-    - {term: inverse, state: pitch_error, weight: 0.05, eps: 0.1}
+    - {term: inverse, state: pitch_error, weight: 0.5, eps: 0.1}  # 5 a step at the pitch, 1.1 with the front down
   initial: {speed: 3.0, speed_noise: 0.3, roll_noise: 0.02, roll_rate_noise: 0.2}
+  horizon: 1200          # 12 s: the lift, then 10 s up
   commands:
     pitch: {kind: constant, value: 0.35}
+  success:               # front wheel up 10 s without a fall
+    at_least: {front_up_s: 10.0}
