@@ -5,7 +5,7 @@
 # apt-get when missing (as root, or through sudo); does nothing when they
 # are there.
 set -euo pipefail
-pkgs="libegl1 libegl-mesa0 libgl1-mesa-dri xvfb xdotool"
+pkgs="libegl1 libegl-mesa0 libgl1-mesa-dri libgl1 libglx-mesa0 xvfb xdotool"
 if dpkg -s $pkgs >/dev/null 2>&1; then
   exit 0
 fi
