@@ -147,6 +147,21 @@ def make_evaluator(node: Dict[str, Any], workers: Optional[int]
   return hydra.utils.instantiate(node)
 
 
+def load_scored_run(opts, overrides, options: Sequence[str]):
+  """(policy path, policy, run config, evaluator) of an app that scores a
+  saved policy (eval, robustness): `opts.policy`, `opts.config` and
+  `opts.workers` with the run-config `overrides`, all checked before any
+  simulation."""
+  path, policy = runs.load_policy(opts.policy)
+  cfg = runs.run_config(path, opts.config)
+  cfg.evaluator = config_lib.load_config('evaluator', 'process')
+  cfg = cli.plain(runs.apply(cfg, overrides, options))
+  task, _ = cli.check(rollout.build, cfg)
+  runs.check_fits(policy, path, task)
+  evaluator = cli.check(make_evaluator, cfg['evaluator'], opts.workers)
+  return path, policy, cfg, evaluator
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
   """CLI entry point."""
   argv = sys.argv[1:] if argv is None else list(argv)
@@ -156,13 +171,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     opts = cli.options('eval', mine)
     episodes = config_lib.check_int('episodes', opts.episodes, 1)
     seed = config_lib.check_int('seed', opts.seed, 0)
-    path, policy = runs.load_policy(opts.policy)
-    cfg = runs.run_config(path, opts.config)
-    cfg.evaluator = config_lib.load_config('evaluator', 'process')
-    cfg = cli.plain(runs.apply(cfg, overrides, OPTIONS))
-    task, _ = cli.check(rollout.build, cfg)
-    runs.check_fits(policy, path, task)
-    evaluator = cli.check(make_evaluator, cfg['evaluator'], opts.workers)
+    path, policy, cfg, evaluator = load_scored_run(opts, overrides, OPTIONS)
     with evaluator:
       record = None
       if opts.record is not None:

@@ -34,9 +34,7 @@ from typing import Callable, Dict, List, Mapping, Optional, Sequence
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.apps import cli
 from bikestunts.framework.apps import evaluate
-from bikestunts.framework.apps import runs
 from bikestunts.framework.rider import model as rider_model
-from bikestunts.tasks import rollout
 
 APP = 'bikestunts-robustness'
 OPTIONS = ('policy', 'episodes', 'seed', 'iterations', 'keep', 'groups',
@@ -181,14 +179,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         cli.parse(argv, help_text=cli.usage(__doc__, 'robustness')), OPTIONS)
     opts = cli.options('robustness', mine)
     episodes, seed, iterations, keep, groups = _check_options(opts)
-    path, policy = runs.load_policy(opts.policy)
-    cfg = runs.run_config(path, opts.config)
-    cfg.evaluator = config_lib.load_config('evaluator', 'process')
-    cfg = cli.plain(runs.apply(cfg, overrides, OPTIONS))
-    task, _ = cli.check(rollout.build, cfg)
-    runs.check_fits(policy, path, task)
-    evaluator = cli.check(evaluate.make_evaluator, cfg['evaluator'],
-                          opts.workers)
+    path, policy, cfg, evaluator = evaluate.load_scored_run(opts, overrides,
+                                                            OPTIONS)
     with evaluator:
       result = study(cfg, policy, episodes, seed, iterations, keep, groups,
                      evaluator, log=lambda line: print(line, flush=True))
