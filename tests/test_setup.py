@@ -39,4 +39,5 @@ def test_system_packages_script_installs_what_is_missing(tmp_path):
   assert result.returncode == 0, result.stderr
   assert log.read_text().splitlines() == [
       'sudo', 'apt-get update -qq', 'sudo',
-      'apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri']
+      'apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri libgl1 '
+      'libglx-mesa0 xvfb xdotool']
