@@ -132,13 +132,17 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
 
 def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
     tmp_path):
+  # 10 generations: the SIGINT, 0.2 s after generation 1, must land before
+  # the run ends even when this process is slow to send it (with 4, a
+  # loaded machine let the run finish first).
   straight = tmp_path / 'straight'
-  _train(straight, 'seed=3')
+  _train(straight, 'seed=3', 'algo.generations=10', 'algo.patience=null')
   expected = _result(straight)
 
   stopped = tmp_path / 'stopped'
   cmd = [os.path.join(BIN, 'bikestunts-train'), *TINY,
-         f'hydra.run.dir={stopped}', 'seed=3']
+         f'hydra.run.dir={stopped}', 'seed=3', 'algo.generations=10',
+         'algo.patience=null']
   # Its own process group, which gets the SIGINT, as Ctrl-C does.
   proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           text=True, start_new_session=True)
@@ -158,7 +162,7 @@ def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
   assert not (stopped / 'result.json').exists()
   with open(stopped / 'checkpoint.pkl', 'rb') as f:
     done = pickle.load(f)['search']['generation']
-  assert 2 <= done < 4
+  assert 2 <= done < 10
   resumed = subprocess.run([os.path.join(BIN, resume[0]), *resume[1:]],
                            capture_output=True, text=True, check=True)
   assert f'resumed at generation {done}' in resumed.stdout
