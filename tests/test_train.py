@@ -132,9 +132,8 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
 
 def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
     tmp_path):
-  # 10 generations: the SIGINT, 0.2 s after generation 1, must land before
-  # the run ends even when this process is slow to send it (with 4, a
-  # loaded machine let the run finish first).
+  # 10 generations: the SIGINT must land before the run ends even when
+  # this process is slow to send it.
   straight = tmp_path / 'straight'
   _train(straight, 'seed=3', 'algo.generations=10', 'algo.patience=null')
   expected = _result(straight)
@@ -146,12 +145,17 @@ def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
   # Its own process group, which gets the SIGINT, as Ctrl-C does.
   proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           text=True, start_new_session=True)
+  # Interrupt once the checkpoint says generation 2 is done (not on the
+  # printed lines, which a pipe may hold back).
   deadline = time.time() + 120
-  while time.time() < deadline:
-    line = proc.stdout.readline()
-    if line.startswith('gen   1') or not line:
-      break
-  time.sleep(0.2)  # into the third generation
+  while time.time() < deadline and proc.poll() is None:
+    try:
+      with open(stopped / 'checkpoint.pkl', 'rb') as f:
+        if pickle.load(f)['search']['generation'] >= 2:
+          break
+    except Exception:  # pylint: disable=broad-except  # mid-write
+      pass
+    time.sleep(0.02)
   os.killpg(proc.pid, signal.SIGINT)
   _, err = proc.communicate(timeout=60)
   assert proc.returncode == 130, err
