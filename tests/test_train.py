@@ -143,8 +143,12 @@ def test_ctrl_c_leaves_a_checkpoint_and_resumes_to_the_same_result(
          f'hydra.run.dir={stopped}', 'seed=3', 'algo.generations=10',
          'algo.patience=null']
   # Its own process group, which gets the SIGINT, as Ctrl-C does.
-  proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          text=True, start_new_session=True)
+  # SIGINT at its default in the child: an earlier test of the suite can
+  # leave it ignored in this process, and an ignored SIGINT is inherited.
+  proc = subprocess.Popen(
+      cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+      start_new_session=True,
+      preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
   # Interrupt once the checkpoint says generation 2 is done (not on the
   # printed lines, which a pipe may hold back).
   deadline = time.time() + 120
