@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import faulthandler
 import json
+import os
 import signal
 import sys
 from typing import Optional, Sequence
@@ -50,15 +51,21 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     print(f'{APP}: stunts {sorted(ride.stunts)}'
           + (f'; not here: {ride.unavailable}' if ride.unavailable else ''),
           flush=True)
-    session = viewer.run(ride, duration=opts.duration,
-                         realtime=bool(opts.realtime),
-                         log=lambda e: print(json.dumps(e), flush=True))
-    result = dict(ride.status(), events=session.events,
-                  stunts=sorted(ride.stunts))
-    if opts.log:
-      with open(opts.log, 'w') as f:
-        json.dump(result, f, indent=1)
-  print(json.dumps(result), flush=True)
+
+    def finish(session) -> None:
+      # Written while the viewer is still open, then a plain exit: the
+      # viewer's GLX teardown under Xvfb can crash the process.
+      result = dict(ride.status(), events=session.events,
+                    stunts=sorted(ride.stunts))
+      if opts.log:
+        with open(opts.log, 'w') as f:
+          json.dump(result, f, indent=1)
+      print(json.dumps(result), flush=True)
+      sys.stderr.flush()
+      os._exit(0)  # pylint: disable=protected-access
+
+    viewer.run(ride, duration=opts.duration, realtime=bool(opts.realtime),
+               log=lambda e: print(json.dumps(e), flush=True), finish=finish)
   return 0
 
 

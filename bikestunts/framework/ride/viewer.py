@@ -205,10 +205,11 @@ class _Overlay:
 
 
 def run(ride: controller_lib.Ride, duration: Optional[float] = None,
-        realtime: bool = True, log: Optional[Callable[[Dict], None]] = None
-        ) -> Session:
+        realtime: bool = True, log: Optional[Callable[[Dict], None]] = None,
+        finish: Optional[Callable[[Session], None]] = None) -> Session:
   """Opens the viewer and rides until the window closes (or `duration` s
-  of simulated time have passed)."""
+  of simulated time have passed); `finish(session)` runs before the
+  viewer closes (its teardown under Xvfb can crash: write results first)."""
   import mujoco.viewer  # pylint: disable=import-outside-toplevel
   session = Session(ride, log)
   pad = Joystick.find()
@@ -257,4 +258,6 @@ def run(ride: controller_lib.Ride, duration: Optional[float] = None,
         last_text = now
       viewer.sync()
     overlay.stop()
+    if finish is not None:
+      finish(session)
   return session
