@@ -80,21 +80,12 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
   # RiderControl.advance: the MuJoCo calls of physics.step(substeps) on the
   # raw pointers (same trajectory, without dm_control's per-call overhead).
   assert task.control.substeps == substeps(physics, task)
-  advance = task.control.advance
   total = 0.0
   for _ in range(task.spec.horizon):
-    action = policy.act(task.policy_time, task.observation_vector())
-    task.before_step(action, physics)
-    try:
-      advance()
-    except control.PhysicsError:
-      # dm_control raises on MuJoCo's bad-state warnings; after_step sees
-      # the warning (or the NaN) and ends the episode as diverged.
-      task.after_step(physics)
-      task.diverged = True
+    control_step(task, physics, policy)
+    if task.diverged:
       break
-    task.after_step(physics)
-    if recorder is not None and not task.diverged:
+    if recorder is not None:
       recorder(task, physics)
     total += task.get_reward(physics)
     if task.get_termination(physics) is not None:
@@ -108,6 +99,23 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
                  * task.spec.control_dt,
                  reward_terms=task.reward_terms(),
                  outcomes=task.outcome_values())
+
+
+def control_step(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
+                 policy) -> None:
+  """One control step: the policy's action, the physics substeps, the
+  task's measurements (the episode loop's and the interactive ride's)."""
+  task.before_step(policy.act(task.policy_time, task.observation_vector()),
+                   physics)
+  try:
+    task.control.advance()
+  except control.PhysicsError:
+    # dm_control raises on MuJoCo's bad-state warnings; after_step sees
+    # the warning (or the NaN) and ends the episode as diverged.
+    task.after_step(physics)
+    task.diverged = True
+    return
+  task.after_step(physics)
 
 
 def check_control_dt(control_dt: float, timestep: float,

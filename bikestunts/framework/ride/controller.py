@@ -230,15 +230,7 @@ class Ride:
     force = GUST_FORCE if self.time < self._gust_until else 0.0
     for body in self._gust_bodies:
       xfrc[body, 1] = force * 0.5
-    action = self.active_policy.act(task.policy_time,
-                                    task.observation_vector())
-    task.before_step(action, self.physics)
-    try:
-      task.control.advance()
-    except Exception:  # pylint: disable=broad-except
-      task.diverged = True
-    if not task.diverged:
-      task.after_step(self.physics)
+    rollout.control_step(task, self.physics, self.active_policy)
     self.time += task.spec.control_dt
     if task.fallen or task.diverged:
       self.fallen = True
