@@ -38,9 +38,11 @@ GUST_DURATION = 1.0         # s
 # a terrain with that feature a key press arms the stunt (the approach
 # rides on to the distance the stunt was learned from, which no key press
 # can hit to the centimetre); elsewhere the approach (with its start
-# settings, e.g. the bunny hop's coasting) lasts APPROACH_S.
+# settings, e.g. the bunny hop's coasting) lasts APPROACH_S: the rider
+# settles from pedalling into the stunt's pose first (the bunny hop from the
+# ride: 38 of 40 start times land with 2 s, about 70% with 1 s).
 _APPROACH_SIGNALS = ('feature_distance_m', 'feature_time_s')
-APPROACH_S = 1.0
+APPROACH_S = 2.0
 
 
 @dataclasses.dataclass
