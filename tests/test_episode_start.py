@@ -173,3 +173,20 @@ def test_a_start_pitch_on_the_unicycle_is_refused():
                      match=r"task.initial.pitch=0.2 .*bike 'unicycle' has "
                      'one wheel'):
     _build('task=unicycle', '+task.initial.pitch=0.2')
+
+
+def test_an_episode_does_not_depend_on_the_episodes_before_it():
+  """The brakes (hinge frictionloss) and the chain's offset are model
+  fields: an episode left them set, and the next one's first physics step
+  used them (endo_balance's return differed in the 5th digit between a
+  process's first episode and the same episode later)."""
+  class Brake:
+    def act(self, t, obs):
+      del t, obs
+      return np.array([0.3, 0.3])   # steer rate and front brake
+
+  task, physics = _build('task=endo_balance')
+  first = rollout.run_episode(task, physics, Brake(), 123).ret
+  assert physics.model.dof_frictionloss.max() > 0   # a brake left on
+  again = rollout.run_episode(task, physics, Brake(), 123).ret
+  assert again == first

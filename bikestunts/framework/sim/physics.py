@@ -35,7 +35,26 @@ class BikePhysics(mjcf.Physics):
     """Compiles a scene (see `scene.build`)."""
     physics = cls.from_mjcf_model(scene.model)
     physics.scene = scene
+    physics.keep_initial_model()
     return physics
+
+  # The model fields an episode changes (the brakes are hinge frictionloss,
+  # the chain's offset is reset on engagement): mj_resetData leaves them as
+  # the last episode set them.
+  _EPISODE_FIELDS = ('dof_frictionloss', 'eq_data')
+
+  def keep_initial_model(self) -> None:
+    """Records the fields `reset` restores (as compiled, before any step)."""
+    self._initial_fields = {name: np.array(getattr(self.model, name))
+                            for name in self._EPISODE_FIELDS}
+
+  def reset(self, keyframe_id=None):
+    """dm_control's reset, with the brakes and the chain as compiled: an
+    episode then starts as the process's first one did, whatever ran in it
+    before (the front brake left on changed the next episode's first step)."""
+    for name, value in getattr(self, '_initial_fields', {}).items():
+      getattr(self.model, name)[:] = value
+    super().reset(keyframe_id)
 
   def _reload_from_data(self, data, *args, **kwargs):
     super()._reload_from_data(data, *args, **kwargs)
