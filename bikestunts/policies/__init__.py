@@ -11,6 +11,7 @@ import numpy as np
 
 from bikestunts.framework import config as config_lib
 from bikestunts.policies.base import FAMILIES, FixedSizePolicy, Policy, load
+from bikestunts.policies import mlp
 from bikestunts.policies.composite import CompositePolicy
 from bikestunts.policies.linear import LinearPolicy
 from bikestunts.policies.mlp import MLPPolicy
@@ -49,7 +50,8 @@ def make_template(cfg, num_obs, num_actions) -> FixedSizePolicy:
     return LinearPolicy(num_obs, num_actions)
   if family == 'mlp':
     return MLPPolicy(num_obs, num_actions, tuple(_get(cfg, 'hidden', (16, 16))),
-                     seed=int(_get(cfg, 'seed', 0)))
+                     seed=int(_get(cfg, 'seed', 0)),
+                     output=_get(cfg, 'output', 'tanh'))
   if family == 'spline':
     return SplinePolicy(num_actions, int(_get(cfg, 'points_per_action', 4)),
                         float(_get(cfg, 'horizon', 1.0)), num_obs=num_obs)
@@ -61,7 +63,7 @@ def make_template(cfg, num_obs, num_actions) -> FixedSizePolicy:
 # are make_neat_config's mutation settings (the rest are algo settings).
 CONFIG_KEYS = {
     'linear': (),
-    'mlp': ('hidden', 'seed'),
+    'mlp': ('hidden', 'seed', 'output'),
     'spline': ('points_per_action', 'horizon'),
     'composite': ('first', 'second', 'switch', 'first_obs', 'second_obs'),
     'neat': tuple(n for n, p in inspect.signature(
@@ -84,6 +86,11 @@ def check_config(cfg, where: str = 'policy') -> None:
     raise config_lib.ConfigError(
         f'{where}: unknown key(s) {unknown} for family {family}; valid: '
         f'{sorted(CONFIG_KEYS[family])}')
+  output = _get(cfg, 'output', 'tanh')
+  if family == 'mlp' and output not in mlp.OUTPUTS:
+    raise config_lib.ConfigError(
+        f'{where}.output={config_lib.show(output)}: valid: '
+        f'{list(mlp.OUTPUTS)}')
   for part in ('first', 'second') if family == 'composite' else ():
     sub = _get(cfg, part)
     if not hasattr(sub, 'keys') or _get(sub, 'family') not in (

@@ -16,9 +16,15 @@ def _torch():
   return torch, nn
 
 
+OUTPUTS = ('tanh', 'clip')
+
+
 @base.register('mlp')
 class MLPPolicy(base.FixedSizePolicy):
-  """tanh hidden layers, tanh output; float64 so params round-trip exactly.
+  """tanh hidden layers; a tanh output (`output='tanh'`) or a linear one
+  clipped to [-1, 1] (`'clip'`: the mean action of Stable-Baselines3's PPO
+  policy, as it acts deterministically); float64 so params round-trip
+  exactly.
 
   `self.net` is the torch module (parameter order is that of
   `parameters_to_vector`: per layer weight (row-major) then bias). act() runs
@@ -29,10 +35,14 @@ class MLPPolicy(base.FixedSizePolicy):
   preallocated input, 1 thread: ~60 µs).
   """
 
-  def __init__(self, num_obs, num_actions, hidden=(16, 16), seed=0):
+  def __init__(self, num_obs, num_actions, hidden=(16, 16), seed=0,
+               output='tanh'):
+    if output not in OUTPUTS:
+      raise ValueError(f'output={output!r}: valid: {list(OUTPUTS)}')
     self.num_obs = int(num_obs)
     self.num_actions = int(num_actions)
     self.hidden = tuple(int(h) for h in hidden)
+    self.output = output
     torch, nn = _torch()
     sizes = (self.num_obs,) + self.hidden + (self.num_actions,)
     layers = []
@@ -43,14 +53,17 @@ class MLPPolicy(base.FixedSizePolicy):
         layers += [nn.Linear(n_in, n_out, dtype=torch.float64), nn.Tanh()]
     finally:
       torch.random.set_rng_state(gen_state)
+    if output == 'clip':
+      layers.pop()
     self.net = nn.Sequential(*layers)
     self.net.requires_grad_(False)
     self.sync()
 
   @classmethod
-  def from_params(cls, theta, num_obs, num_actions, hidden=(16, 16)):
+  def from_params(cls, theta, num_obs, num_actions, hidden=(16, 16),
+                  output='tanh'):
     """Builds a policy from a parameter vector."""
-    policy = cls(num_obs, num_actions, hidden)
+    policy = cls(num_obs, num_actions, hidden, output=output)
     policy.set_params(theta)
     return policy
 
@@ -80,15 +93,19 @@ class MLPPolicy(base.FixedSizePolicy):
 
   def act(self, t, obs):
     x = np.asarray(obs, dtype=np.float64)
-    for w, b in self._layers:
+    for w, b in self._layers[:-1]:
       x = np.tanh(w @ x + b)
-    return x
+    w, b = self._layers[-1]
+    x = w @ x + b
+    return np.tanh(x) if self.output == 'tanh' else np.clip(x, -1.0, 1.0)
 
   def get_state(self):
     return {'num_obs': self.num_obs, 'num_actions': self.num_actions,
-            'hidden': list(self.hidden), 'params': self.get_params()}
+            'hidden': list(self.hidden), 'params': self.get_params(),
+            'output': self.output}
 
   @classmethod
   def from_state(cls, state):
     return cls.from_params(state['params'], state['num_obs'],
-                           state['num_actions'], state['hidden'])
+                           state['num_actions'], state['hidden'],
+                           state.get('output', 'tanh'))

@@ -314,6 +314,9 @@ class BikeTask(base.Task):
         + [f'{c}_error' for c in spec.success.tracking]))
     tracked += self._abs_states
     self._needed = states_lib.lookup(list(dict.fromkeys(tracked)))
+    # Zeros until the first episode measures them (dm_control infers the
+    # observation spec from an observation taken before any reset).
+    self._values: Dict[str, float] = {s.name: 0.0 for s in self._needed}
     self.control: Optional[rider_control.RiderControl] = None
 
   # ---- configuration checks -------------------------------------------------

@@ -163,10 +163,14 @@ def build_once(cfg_json: str):
 
 
 def environment(cfg: Mapping[str, Any], seed: Optional[int] = None,
-                decorate: bool = True) -> control.Environment:
-  """The task as a dm_control `control.Environment` (for dm_control tools)."""
+                decorate: bool = True, flat_observation: bool = False
+                ) -> control.Environment:
+  """The task as a dm_control `control.Environment` (for dm_control tools;
+  `flat_observation`: one vector of the states in order, as policies see
+  them)."""
   task, physics = build(cfg, decorate=decorate)
   task._random = np.random.RandomState(seed)  # pylint: disable=protected-access
   return control.Environment(
       physics, task, n_sub_steps=substeps(physics, task),
-      time_limit=task.spec.horizon * task.spec.control_dt)
+      time_limit=task.spec.horizon * task.spec.control_dt,
+      flat_observation=flat_observation)

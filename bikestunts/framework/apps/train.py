@@ -90,7 +90,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   num_obs, num_actions = len(task.spec.states), len(task.spec.actions)
   search, objective = objective_lib.make_search(cfg, num_obs, num_actions)
   ckpt_path = os.path.join(out_dir, 'checkpoint.pkl')
-  extra = {'wall_time': 0.0}
+  extra = {'wall_time': 0.0, 'sim_steps': 0}
   identity = run_identity(cfg)
   if os.path.exists(ckpt_path):
     state = checkpoint.load(ckpt_path)
@@ -120,13 +120,18 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       failures = evaluator.last_failures
       stats = search.tell(values, validate(cfg, search, objective, evaluator,
                                            candidates, values))
+      # Steps the search simulates itself (PPO's own rollouts).
+      extra['sim_steps'] = (extra.get('sim_steps', 0) + steps
+                            + getattr(search, 'last_train_steps', 0))
       best_policy = objective.policy(search.best[0])
       _save_policy(best_policy, os.path.join(out_dir, 'best.policy'))
+      extra['wall_time'] = time.time() - start
       writer.generation(stats, values, eval_time=eval_time, steps=steps,
                         diverged=diverged, failures=failures,
                         policy=best_policy,
-                        rewards=[i.get('reward') for i in infos])
-      extra['wall_time'] = time.time() - start
+                        rewards=[i.get('reward') for i in infos],
+                        wall_time=extra['wall_time'],
+                        sim_steps=extra['sim_steps'])
       checkpoint.save(ckpt_path, {'search': search.state_dict(),
                                   'evaluator': evaluator.state_dict(),
                                   'extra': extra, 'config': identity})
@@ -137,6 +142,8 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
   finally:
     evaluator.close()
     writer.close()
+    if hasattr(search, 'close'):
+      search.close()
   result = dict(task=cfg.task.name, algo=cfg.algo.name, seed=cfg.seed,
                 best_value=search.best[1], generations=search.generation,
                 stopped=search.done_reason,

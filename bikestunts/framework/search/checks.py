@@ -18,12 +18,14 @@ from bikestunts import policies
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.search import evaluators
 from bikestunts.framework.search import objective as objective_lib
+from bikestunts.framework.search import ppo
 
 ConfigError = config_lib.ConfigError
 
 # Arguments the apps pass to the algo's and evaluator's targets themselves.
 _SUPPLIED = ('num_inputs', 'num_outputs', 'x0', 'seed', 'reporters',
-             'genome_params', 'state_names', 'action_names')
+             'genome_params', 'state_names', 'action_names', 'env_cfg',
+             'hidden')
 _META = ('_target_', '_partial_', 'name')
 
 
@@ -63,6 +65,8 @@ def check_algo(algo: Mapping[str, Any]) -> None:
     config_lib.check_int('algo.patience', algo['patience'], 1)
   if 'sigma0' in algo:
     config_lib.check_positive('algo.sigma0', algo['sigma0'])
+  if algo['_target_'].rsplit('.', 1)[-1] in objective_lib.PPO_ALGOS:
+    ppo.check(algo)
   threshold = algo.get('survival_threshold', 0.2)
   if not (isinstance(threshold, (int, float)) and 0 < threshold <= 1):
     raise ConfigError(f'algo.survival_threshold={config_lib.show(threshold)}'

@@ -1,7 +1,7 @@
 """What the search optimizes: a candidate's mean return on the task.
 
-`make_search` turns a composed config into the search algorithm (neat or
-cma, from `algo._target_`) and the `EpisodeObjective` that scores its
+`make_search` turns a composed config into the search algorithm (neat,
+cma or ppo, from `algo._target_`) and the `EpisodeObjective` that scores its
 candidates: the same `rollout.run_episode` over the same `BikeTask` that
 `bikestunts-eval` and the dm_control Environment run.
 """
@@ -21,6 +21,7 @@ from bikestunts import policies
 from bikestunts.tasks import rollout
 
 NEAT_ALGOS = ('neat_search',)
+PPO_ALGOS = ('PpoSearch',)
 FIXED_SIZE_FAMILIES = ('spline', 'mlp', 'linear', 'composite')
 
 
@@ -73,6 +74,8 @@ def _factory(policy_json: str, num_obs: int, num_actions: int):
 
 def _algo_kind(cfg) -> str:
   target = cfg.algo._target_.rsplit('.', 1)[-1]
+  if target in PPO_ALGOS:
+    return 'ppo'
   return 'neat' if target in NEAT_ALGOS else 'cma'
 
 
@@ -82,6 +85,12 @@ def check_combination(cfg) -> None:
   if _algo_kind(cfg) == 'neat' and family != 'neat':
     raise ValueError(f'algo={cfg.algo.name} evolves NEAT networks: use '
                      f'policy=neat (got policy={family})')
+  if _algo_kind(cfg) == 'ppo' and (family != 'mlp'
+                                   or cfg.policy.get('output') != 'clip'):
+    raise ValueError(f'algo={cfg.algo.name} trains the actor of SB3\'s PPO: '
+                     'use policy=sb3_mlp (an mlp with output: clip; got '
+                     f'policy={family}, output '
+                     f"{cfg.policy.get('output', 'tanh')})")
   if _algo_kind(cfg) == 'cma' and family not in FIXED_SIZE_FAMILIES:
     raise ValueError(f'algo={cfg.algo.name} optimizes a fixed-size parameter '
                      f'vector: use policy= one of {list(FIXED_SIZE_FAMILIES)} '
@@ -106,6 +115,11 @@ def make_search(cfg, num_obs: int, num_actions: int):
                   state_names=list(plain['task']['states']),
                   action_names=list(plain['task']['actions']))
     objective = EpisodeObjective(scene_cfg, 'neat', neat_config=search.config)
+  elif _algo_kind(cfg) == 'ppo':
+    search = make(env_cfg=scene_cfg, seed=cfg.seed,
+                  hidden=list(policy_cfg['hidden']))
+    objective = EpisodeObjective(scene_cfg, 'mlp', policy_cfg=policy_cfg,
+                                 num_obs=num_obs, num_actions=num_actions)
   else:
     factory = _factory(json.dumps(policy_cfg), num_obs, num_actions)
     search = make(x0=factory.initial_theta, seed=cfg.seed)

@@ -75,8 +75,9 @@ class RunWriter:
 
   def generation(self, stats, values, *, eval_time: float, steps: int,
                  diverged: int, failures: int, policy=None,
-                 rewards: Sequence[Optional[Mapping[str, float]]] = ()
-                 ) -> None:
+                 rewards: Sequence[Optional[Mapping[str, float]]] = (),
+                 wall_time: Optional[float] = None,
+                 sim_steps: Optional[int] = None) -> None:
     """Writes the figures of one told generation.
 
     Args:
@@ -89,6 +90,10 @@ class RunWriter:
       policy: The best policy so far (its network is drawn).
       rewards: Per candidate, each reward term's mean episode sum (None for
         a failed candidate).
+      wall_time: The run's wall time so far, s (`perf/wall_time_s`:
+        bikestunts-plot x=wall_time).
+      sim_steps: Control steps simulated by the run so far, evaluation
+        and the search's own (`perf/sim_steps`: x=sim_steps).
     """
     g, w = stats.generation, self.writer
     for key in ('best', 'mean', 'median', 'std', 'min', 'max', 'best_ever'):
@@ -106,6 +111,10 @@ class RunWriter:
       w.add_scalar(f'reward/{label}', value, g)
     w.add_scalar('perf/eval_time_s', eval_time, g)
     w.add_scalar('perf/sim_steps_per_s', steps / max(eval_time, 1e-9), g)
+    if wall_time is not None:
+      w.add_scalar('perf/wall_time_s', wall_time, g)
+    if sim_steps is not None:
+      w.add_scalar('perf/sim_steps', sim_steps, g)
     w.add_scalar('failures/diverged_episodes', diverged, g)
     w.add_scalar('failures/failed_candidates', failures, g)
     if policy is not None and policy.family == 'neat' and (
