@@ -74,3 +74,14 @@ def test_fixed_vs_evolving_sweeps_three_algos_by_three_seeds():
        '--cfg', 'hydra'], capture_output=True, text=True, check=True)
   params = yaml.safe_load(proc.stdout)['hydra']['sweeper']['params']
   assert params == {'algo': 'neat,neat_fixed,cma', 'seed': '0,1,2'}
+
+
+def test_ppo_vs_search_gives_every_run_the_same_wall_clock_budget():
+  proc = subprocess.run(
+      [os.path.join(BIN, 'bikestunts-train'), 'experiment=ppo_vs_search',
+       '--cfg', 'all'], capture_output=True, text=True, check=True)
+  cfg = yaml.safe_load(proc.stdout)
+  assert cfg['hydra']['sweeper']['params'] == {'algo': 'ppo,neat,cma',
+                                               'seed': '0,1,2'}
+  # The experiment comes after train.yaml's own keys, so it sets them.
+  assert cfg['time_limit_s'] == 360 and cfg['algo']['patience'] is None

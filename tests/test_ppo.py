@@ -1,7 +1,7 @@
 """algo=ppo: Stable-Baselines3's PPO as a search of generations. Its actor
 is our mlp policy exactly, it resumes exactly, the environments' back-end
-does not change the result, bikestunts-eval and bikestunts-plot take its
-runs, and bad settings are config errors."""
+does not change the result, bikestunts-eval, -play and -plot take its runs,
+and bad settings are config errors."""
 
 import json
 import os
@@ -115,6 +115,10 @@ def test_a_ppo_run_is_scored_by_eval_and_drawn_by_plot(tmp_path):
       check=True)
   summary = json.loads(evaluation.stdout.strip().splitlines()[-1])
   assert summary['episodes'] == 3 and summary['task'] == 'balance_steer'
+  play = subprocess.run(
+      [os.path.join(BIN, 'bikestunts-play'), f'policy={run}/best.policy'],
+      capture_output=True, text=True, check=True)
+  assert json.loads(play.stdout.strip().splitlines()[-1])['upright_s'] > 0
   # Simulated steps: the generation's episodes and validation episode (at
   # most 80 steps each) and PPO's 64 x 2 steps a generation.
   steps = plot.read_scalars(str(run), 'perf/sim_steps')

@@ -86,7 +86,19 @@ def test_train_writes_policy_tensorboard_and_checkpoint(tmp_path):
   assert summary['terrain'] == 'bumpy' and summary['mean_upright_s'] <= 0.3
 
 
+def test_a_time_limit_stops_the_run_and_keeps_each_better_policy(tmp_path):
+  out = tmp_path / 'run'
+  _train(out, 'time_limit_s=0.001')   # over once the first generation ends
+  result = _result(out)
+  assert result['generations'] == 1 and result['stopped'] == 'time_limit_s'
+  assert os.listdir(out / 'history') == ['best_0000.policy']
+  with open(out / 'history' / 'best_0000.policy', 'rb') as f1, open(
+      out / 'best.policy', 'rb') as f2:
+    assert f1.read() == f2.read()
+
+
 @pytest.mark.parametrize('overrides,message', [
+    (['time_limit_s=-5'], 'time_limit_s=-5'),
     (['algo=cma', 'policy=neat'], 'use policy= one of'),
     (['algo=neat', 'policy=spline'], 'use policy=neat'),
     (['task=balance_steer', 'bike=unicycle'], "needs a cycle with steer"),

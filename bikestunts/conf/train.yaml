@@ -11,12 +11,13 @@ defaults:
   - algo: neat
   - evaluator: process
   - optional task_algo: ${task}_${algo}   # per-combination overrides, if any
-  - experiment: null                      # ready-made studies (conf/experiment)
   - sim: default
   - _self_
+  - experiment: null                      # ready-made studies (conf/experiment): last, so they may set this file's keys too
 
 seed: 0
 resume: false       # continue a killed run in the same output folder
+time_limit_s: null  # stop once the run's wall time passes this many s (a budget; null: none)
 
 validation:         # each generation's best, re-scored on the run's own
   candidates: 2     # fixed episodes, decide best-ever, patience, best.policy

@@ -6,11 +6,14 @@
 
 Each run writes to outputs/<task>/<algo>/seed_<n>/ (multiruns to
 multirun/<date>/<task>/<algo>/seed_<n>/): `tb/` (TensorBoard), `best.policy`,
+`history/best_<generation>.policy` (the best as of each generation that
+improved it),
 `run.yaml` (the composed config, read by bikestunts-eval), `checkpoint.pkl`
 (every generation; `resume=true` continues exactly) and `result.json`.
 Every generation its best candidates are also scored on the same validation
 episodes (`validation.*`); the best ever on those is `best.policy`, and
-patience counts generations without a better one.
+patience counts generations without a better one. `time_limit_s` stops
+a run once its wall time passes it (a budget; a resume may change it).
 
 Before Hydra starts a run (every job of a multirun), the composed config is
 checked whole (`check`): bad input prints one line and exits 2, writing
@@ -48,8 +51,11 @@ APP = 'bikestunts-train'
 # ---- the run -------------------------------------------------------------
 
 
-def _progress(stats, rate, steps_rate, elapsed, generations_left, failures):
+def _progress(stats, rate, steps_rate, elapsed, generations_left, failures,
+              limit=None):
   eta = elapsed / max(stats.generation + 1, 1) * generations_left
+  if limit:
+    eta = min(eta, max(limit - elapsed, 0.0))
   validation = ('' if stats.validation is None
                 else f'  validation {stats.validation:8.1f}')
   return (f'gen {stats.generation:3d}  best {stats.best:8.1f}  mean '
@@ -66,6 +72,8 @@ def check(cfg: DictConfig, out_dir: Optional[str] = None):
       `out_dir` already holds a run and `resume` is off.
   """
   config_lib.check_int('seed', cfg.get('seed'), 0)
+  if cfg.get('time_limit_s') is not None:
+    config_lib.check_positive('time_limit_s', cfg.time_limit_s)
   if not isinstance(cfg.get('resume'), bool):
     raise config_lib.ConfigError(
         f"resume={config_lib.show(cfg.get('resume'))}: must be true or false")
@@ -108,8 +116,9 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
                             input_names=list(task.spec.states),
                             output_names=list(task.spec.actions))
   start = time.time() - extra['wall_time']
+  limit = cfg.get('time_limit_s')
   try:
-    while not search.done:
+    while not search.done and not (limit and extra['wall_time'] >= limit):
       candidates = search.ask()
       t0 = time.time()
       values = evaluator.map(objective, candidates, search.generation_seed)
@@ -125,6 +134,10 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
                             + getattr(search, 'last_train_steps', 0))
       best_policy = objective.policy(search.best[0])
       _save_policy(best_policy, os.path.join(out_dir, 'best.policy'))
+      if stats.improved:  # the best as of this generation, kept
+        os.makedirs(os.path.join(out_dir, 'history'), exist_ok=True)
+        _save_policy(best_policy, os.path.join(
+            out_dir, 'history', f'best_{stats.generation:04d}.policy'))
       extra['wall_time'] = time.time() - start
       writer.generation(stats, values, eval_time=eval_time, steps=steps,
                         diverged=diverged, failures=failures,
@@ -137,7 +150,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
                                   'extra': extra, 'config': identity})
       left = search.generations - search.generation
       print(_progress(stats, len(candidates) / eval_time, steps / eval_time,
-                      extra['wall_time'], left, evaluator.failures),
+                      extra['wall_time'], left, evaluator.failures, limit),
             flush=True)
   finally:
     evaluator.close()
@@ -146,7 +159,7 @@ def train(cfg: DictConfig, out_dir: str) -> Dict[str, Any]:
       search.close()
   result = dict(task=cfg.task.name, algo=cfg.algo.name, seed=cfg.seed,
                 best_value=search.best[1], generations=search.generation,
-                stopped=search.done_reason,
+                stopped=search.done_reason or 'time_limit_s',
                 best_generation=_best_generation(search),
                 wall_time_s=extra['wall_time'],
                 failures=evaluator.failures,
@@ -165,7 +178,8 @@ def _save_policy(policy, path: str) -> None:
 
 # What a resumed run may change: the generation limit and patience (to
 # extend a run), and the evaluation back-end (results are the same for any).
-RESUMABLE = ('resume', 'evaluator', 'algo.generations', 'algo.patience')
+RESUMABLE = ('resume', 'evaluator', 'time_limit_s', 'algo.generations',
+             'algo.patience')
 
 
 def _flat(node, prefix=''):
