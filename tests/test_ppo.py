@@ -1,7 +1,7 @@
 """algo=ppo: Stable-Baselines3's PPO as a search of generations. Its actor
-is our mlp policy exactly, it resumes exactly, the environments' back-end
+is our mlp policy exactly, the environments' back-end
 does not change the result, bikestunts-eval, -play and -plot take its runs,
-and bad settings are config errors."""
+and bad settings are config errors (its exact resume: test_resume.py)."""
 
 import json
 import os
@@ -14,8 +14,6 @@ from hydra import compose, initialize_config_module
 
 from bikestunts import policies
 from bikestunts.framework.apps import plot
-from bikestunts.framework.apps import train
-from bikestunts.framework.search import checkpoint
 from bikestunts.framework.search import objective as objective_lib
 
 BIN = os.path.dirname(sys.executable)
@@ -67,35 +65,6 @@ def test_subprocess_and_in_process_environments_give_the_same_result():
     finally:
       search.close()
   np.testing.assert_array_equal(thetas['dummy'], thetas['subproc'])
-
-
-def _state(out):
-  state = checkpoint.load(os.path.join(out, 'checkpoint.pkl'))
-  state['extra'].pop('wall_time')
-  return state
-
-
-def test_a_resumed_ppo_run_ends_as_an_uninterrupted_one(tmp_path):
-  whole, split = str(tmp_path / 'whole'), str(tmp_path / 'split')
-  a = train.train(_cfg('algo.generations=3'), whole)
-  train.train(_cfg('algo.generations=2'), split)
-  b = train.train(_cfg('algo.generations=3', 'resume=true'), split)
-  one, two = _state(whole), _state(split)
-  params = [s['search']['algo'].pop('parameters') for s in (one, two)]
-  for part in ('policy', 'policy.optimizer'):
-    flat = [json.dumps({k: np.asarray(v).tolist() for k, v in p[part].items()
-                        if hasattr(v, 'shape')}, sort_keys=True)
-            for p in params]
-    assert flat[0] == flat[1], part
-  assert one['search']['algo'] == two['search']['algo']  # step counters
-  assert one['search']['algo']['num_timesteps'] == 3 * 64 * 2
-  assert one['extra'] == two['extra']     # simulated steps, eval and PPO's
-  for r in (a, b):
-    r.pop('wall_time_s'), r.pop('policy')
-  assert a == b
-  with open(os.path.join(whole, 'best.policy'), 'rb') as f1, open(
-      os.path.join(split, 'best.policy'), 'rb') as f2:
-    assert f1.read() == f2.read()
 
 
 def test_a_ppo_run_is_scored_by_eval_and_drawn_by_plot(tmp_path):

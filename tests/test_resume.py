@@ -4,6 +4,7 @@ import json
 import os
 import pickle
 
+import numpy as np
 import pytest
 from hydra import compose, initialize_config_module
 
@@ -56,12 +57,47 @@ def test_resumed_run_restores_every_counter(tmp_path, algo):
     assert es1.countiter == es2.countiter == 3
   else:
     assert one['search']['algo']['random'] == two['search']['algo']['random']
+  _assert_same_result(a, b, whole, split)
+
+
+def _assert_same_result(a, b, whole, split):
+  """The two runs' result.json (but the wall time) and best.policy agree."""
   for r in (a, b):
     r.pop('wall_time_s'), r.pop('policy')
   assert a == b
   with open(os.path.join(whole, 'best.policy'), 'rb') as f1, open(
       os.path.join(split, 'best.policy'), 'rb') as f2:
     assert f1.read() == f2.read()
+
+
+PPO = ['algo=ppo', 'algo.n_steps=64', 'algo.batch_size=32', 'algo.n_epochs=2',
+       'policy.hidden=[8,8]', 'task.horizon=80', 'evaluator=serial',
+       'validation.episodes=1']
+
+
+def test_a_resumed_ppo_run_ends_as_an_uninterrupted_one(tmp_path):
+  """PPO (framework/search/ppo.py): the weights, Adam's state, the step
+  counters and the run's simulated steps."""
+  def cfg(*overrides):
+    with initialize_config_module(config_module='bikestunts.conf',
+                                  version_base=None):
+      return compose('train', overrides=PPO + list(overrides))
+
+  whole, split = str(tmp_path / 'whole'), str(tmp_path / 'split')
+  a = train.train(cfg('algo.generations=3'), whole)
+  train.train(cfg('algo.generations=2'), split)
+  b = train.train(cfg('algo.generations=3', 'resume=true'), split)
+  one, two = _state(whole), _state(split)
+  params = [s['search']['algo'].pop('parameters') for s in (one, two)]
+  for part in ('policy', 'policy.optimizer'):
+    flat = [json.dumps({k: np.asarray(v).tolist() for k, v in p[part].items()
+                        if hasattr(v, 'shape')}, sort_keys=True)
+            for p in params]
+    assert flat[0] == flat[1], part
+  assert one['search']['algo'] == two['search']['algo']  # step counters
+  assert one['search']['algo']['num_timesteps'] == 3 * 64 * 2
+  assert one['extra'] == two['extra']     # simulated steps, eval and PPO's
+  _assert_same_result(a, b, whole, split)
 
 
 def test_resume_refuses_another_config(tmp_path):

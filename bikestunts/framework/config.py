@@ -44,6 +44,18 @@ def check_int(key: str, value: Any, minimum: typing.Optional[int] = None) -> int
   return value
 
 
+def check_number(key: str, value: Any) -> float:
+  """Returns `value` as a float if it is a finite number.
+
+  Raises:
+    ConfigError: naming `key` and the value.
+  """
+  if (isinstance(value, bool) or not isinstance(value, (int, float))
+      or not math.isfinite(value)):
+    raise ConfigError(f'{key}={show(value)}: must be a number')
+  return float(value)
+
+
 def check_positive(key: str, value: Any) -> float:
   """Returns `value` as a float if it is a finite number > 0.
 

@@ -22,7 +22,7 @@ tire (`BikePhysics.tire_height`); a tire is *up* at 2 cm or more.
 | after_climb_s | time upright since both tires were on the curb, s |
 | obstacle_touched | anything of the cycle or rider touched the obstacle (0 or 1; obstacle terrain) |
 | obstacle_passed | both hubs beyond the obstacle (0 or 1) |
-| feature_distance_m | front hub's distance to the curb face, obstacle centre or first drop (along x; negative once past), m |
+| feature_distance_m | front hub's distance to the next curb face, obstacle centre or first drop ahead (along x; negative once past the last), m |
 | feature_time_s | feature_distance_m over the forward speed (at least 0.1 m/s): when the front hub gets there at this speed, s |
 | steps_descended | drops of the stairs that both hubs have passed upright (riding back beside them does not undo it) |
 | after_stairs_s | time upright since both hubs passed the last drop, s |
@@ -243,9 +243,15 @@ class Outcomes:
         self._descended_at = time
       if self._descended_at is not None:
         v['after_stairs_s'] = time - self._descended_at
-    x0 = steps['edges'][0] if steps else (curb or obstacle or {}).get('x')
-    if x0 is not None:
-      v['feature_distance_m'] = x0 - m.hub_x[front]
+    # The next feature ahead of the front hub (the last one once all are
+    # passed: then negative).
+    ahead = sorted(x for x in (steps['edges'][0] if steps else None,
+                               (curb or {}).get('x'),
+                               (obstacle or {}).get('x')) if x is not None)
+    if ahead:
+      hub = m.hub_x[front]
+      x0 = next((x for x in ahead if x > hub), ahead[-1])
+      v['feature_distance_m'] = x0 - hub
       v['feature_time_s'] = v['feature_distance_m'] / max(m.speed, 0.1)
 
   def signals(self) -> Dict[str, float]:

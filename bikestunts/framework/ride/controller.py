@@ -26,6 +26,7 @@ from bikestunts.policies import base as policy_base
 from bikestunts.policies import zoo
 from bikestunts.tasks import base as task_lib
 from bikestunts.tasks import outcomes as outcomes_lib
+from bikestunts.tasks import phases as phases_lib
 from bikestunts.tasks import rollout
 
 BALANCE = 'balance_steer'
@@ -112,7 +113,13 @@ class Ride:
     self.reset(seed)
 
   def _add_stunt(self, name: str) -> None:
+    if name not in zoo.names():
+      self.unavailable[name] = 'not in the zoo'
+      return
     run = _run_config(name)
+    if run['bike']['name'] != self.physics.scene.bike.name:
+      self.unavailable[name] = f"learned on the {run['bike']['name']}"
+      return
     spec = task_lib.TaskSpec.from_config(run['task'])
     features = outcomes_lib.names(self.physics.scene.arena.features)
     phase, approach = 0, None
@@ -155,6 +162,29 @@ class Ride:
     self.performed: List[str] = []   # stunts that ended all phases upright
     self.outcomes: Dict[str, Dict[str, float]] = {}  # each one's last run
     self._gust_until = -1.0
+    self._gust_sign = 1.0
+
+  def use_balance(self, source: str) -> None:
+    """Rides on with another balance policy between stunts (`zoo:stairs`
+    down a flight of stairs): one trained on the balance task's states and
+    actions, its commands set as they are now.
+
+    Raises:
+      ConfigError: if `source` reads other states or drives other actions.
+    """
+    frozen = phases_lib.load_frozen(source)
+    names = [s.name for s in frozen.states]
+    if (names != list(self.task.spec.states)
+        or list(frozen.actions) != list(self.task.spec.actions)):
+      raise config_lib.ConfigError(
+          f'balance policy {source!r} reads {names} and drives '
+          f'{list(frozen.actions)}; the ride needs '
+          f'{list(self.task.spec.states)} and {list(self.task.spec.actions)}')
+    self.policy = frozen.policy
+    if hasattr(self.policy, 'reset'):
+      self.policy.reset()
+    if self.stunt is None:
+      self.active_policy = self.policy
 
   def steer(self, delta: float) -> None:
     """Changes the desired handlebar angle by `delta` rad."""
@@ -172,9 +202,11 @@ class Ride:
     if self.stunt is None:
       self.task.targets.wheel_speed = self.speed
 
-  def gust(self) -> None:
-    """A sideways gust on the rider and the bike for GUST_DURATION s."""
+  def gust(self, direction: float = 1.0) -> None:
+    """A sideways gust on the rider and the bike for GUST_DURATION s,
+    toward +y (the rider's left) or, with a negative `direction`, -y."""
     self._gust_until = self.time + GUST_DURATION
+    self._gust_sign = 1.0 if direction >= 0 else -1.0
     self.message = 'gust'
 
   def start_stunt(self, name: str) -> Tuple[bool, str]:
@@ -231,7 +263,7 @@ class Ride:
     xfrc = self.physics.raw_data.xfrc_applied
     force = GUST_FORCE if self.time < self._gust_until else 0.0
     for body in self._gust_bodies:
-      xfrc[body, 1] = force * 0.5
+      xfrc[body, 1] = force * 0.5 * self._gust_sign
     rollout.control_step(task, self.physics, self.active_policy)
     self.time += task.spec.control_dt
     if task.fallen or task.diverged:

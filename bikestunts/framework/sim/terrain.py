@@ -35,7 +35,8 @@ class Arena:
     start_pitch: Ground slope at the start, radians, nose-up positive.
     features: What the stunt outcomes measure against (tasks/outcomes.py):
       'curb': {x, height}; 'obstacle': {x, geom}; 'steps': {edges (x of
-      each drop), height}. Empty for plain ground.
+      each drop), height}; a course's 'path' (x-y waypoints) and 'goal'
+      {xy, radius}. Empty for plain ground.
   """
   model: mjcf.RootElement
   start_height: float = 0.0
@@ -261,6 +262,80 @@ def obstacle(name: str = 'obstacle', distance: float = 6.0,
                                              'geom': 'obstacle'}})
 
 
+def course(name: str = 'course', curb_x: float = 8.0,
+           curb_height: float = 0.12, stairs_x: float = 24.0,
+           step_count: int = 5, step_height: float = 0.15,
+           step_depth: float = 0.8, width: float = 6.0,
+           path=((0.0, 0.0), (40.0, 0.0)), goal=(40.0, 0.0),
+           goal_radius: float = 1.5) -> Arena:
+  """A stunt course (the paper's video): a flat run-up at height 0, a curb
+  UP of `curb_height` at x = `curb_x` onto a walk, a flight of `step_count`
+  drops of `step_height` DOWN from x = `stairs_x` (treads `step_depth`
+  long), then an open field, with the route (`path`, x-y waypoints) and
+  the goal (a disc of `goal_radius` at `goal`) drawn on it (not collided
+  with). Features: the curb, the steps, the path and the goal."""
+  if not 0 < curb_x < stairs_x:
+    raise ValueError(f'course: need 0 < curb_x ({curb_x}) < stairs_x '
+                     f'({stairs_x})')
+  model = _base(name)
+  _material(model, 'concrete', [0.62, 0.62, 0.6], [0.66, 0.66, 0.64],
+            repeat=(1, 1), mark='edge', markrgb=[0.5, 0.5, 0.48])
+  _material(model, 'stone', [0.55, 0.55, 0.52], [0.6, 0.6, 0.57],
+            repeat=(2, 2), mark='edge', markrgb=[0.4, 0.4, 0.38])
+  bottom = curb_height - step_count * step_height
+  _ground_geom(model, name='ground', type='plane', pos=[0, 0, bottom],
+               size=[200.0, 200.0, PLANE_GRID])
+  back = 20.0
+
+  def block(geom_name, x0, x1, top, material='ground'):
+    _ground_geom(model, name=geom_name, type='box', material=material,
+                 pos=[(x0 + x1) / 2, 0, (top + bottom) / 2],
+                 size=[(x1 - x0) / 2, width / 2, (top - bottom) / 2])
+
+  block('run_up', -back, curb_x, 0.0)
+  block('walk', curb_x, stairs_x, curb_height, 'concrete')
+  for i in range(1, step_count):
+    x0 = stairs_x + (i - 1) * step_depth
+    block(f'step{i}', x0, x0 + step_depth, curb_height - i * step_height,
+          'stone')
+  path = [tuple(map(float, p)) for p in path]
+  stairs_end = stairs_x + (step_count - 1) * step_depth
+  levels = ((curb_x, 0.0), (stairs_x, curb_height), (stairs_end, None),
+            (math.inf, bottom))   # (up to x, ground height; None: steps)
+  pieces = []
+  for a, b in zip(path[:-1], path[1:]):   # split where the ground changes
+    cuts = sorted({0.0, 1.0} | {(x - a[0]) / (b[0] - a[0]) for x, _ in
+                                levels[:3] if b[0] != a[0]
+                                and 0 < (x - a[0]) / (b[0] - a[0]) < 1})
+    for u0, u1 in zip(cuts[:-1], cuts[1:]):
+      p0 = (a[0] + u0 * (b[0] - a[0]), a[1] + u0 * (b[1] - a[1]))
+      p1 = (a[0] + u1 * (b[0] - a[0]), a[1] + u1 * (b[1] - a[1]))
+      mid = (p0[0] + p1[0]) / 2
+      z = next(h for x, h in levels if mid < x)
+      if z is not None:
+        pieces.append((p0, p1, z))
+  for k, (a, b, z) in enumerate(pieces):   # the route, drawn, not collided
+    length = math.hypot(b[0] - a[0], b[1] - a[1])
+    if length < 1e-9:
+      continue
+    model.worldbody.add(
+        'geom', name=f'path{k}', type='box', contype=0, conaffinity=0,
+        rgba=[0.95, 0.85, 0.2, 0.8],
+        pos=[(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, z + 0.002],
+        euler=[0, 0, math.atan2(b[1] - a[1], b[0] - a[0])],
+        size=[length / 2, 0.04, 0.002])
+  model.worldbody.add('geom', name='goal', type='cylinder', contype=0,
+                      conaffinity=0, rgba=[0.9, 0.2, 0.15, 0.6],
+                      pos=[goal[0], goal[1], bottom + 0.01],
+                      size=[goal_radius, 0.01])
+  edges = [stairs_x + i * step_depth for i in range(step_count)]
+  return Arena(model, features={
+      'curb': {'x': curb_x, 'height': curb_height},
+      'steps': {'edges': edges, 'height': step_height},
+      'path': path, 'goal': {'xy': tuple(map(float, goal)),
+                             'radius': goal_radius}})
+
+
 BUILDERS: Dict[str, Callable[..., Arena]] = {
     'flat': flat,
     'slope': slope,
@@ -268,6 +343,7 @@ BUILDERS: Dict[str, Callable[..., Arena]] = {
     'stairs': stairs,
     'curb': curb,
     'obstacle': obstacle,
+    'course': course,
 }
 
 
