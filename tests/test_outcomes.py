@@ -306,3 +306,17 @@ def test_the_search_skips_outcomes_only_where_the_task_reads_none():
                              report_outcomes=False)
   assert lean.outcomes == full.outcomes and lean.ret == full.ret
 
+
+
+def test_feature_distance_is_to_the_next_feature_ahead():
+  # A course: the curb at 7 m, then the first drop of the stairs at 20 m.
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=['task=stairs'])
+  plain = OmegaConf.to_container(cfg, resolve=True)
+  plain['terrain'] = dict(kind='course', curb_x=7.0, stairs_x=20.0)
+  task, physics = rollout.build(plain)
+  task.initialize_episode(physics)
+  for hub, expected in ((3.0, 4.0), (7.5, 12.5), (25.0, -5.0)):
+    v = run(task, [sample()] + [sample(xf=hub, xr=hub - 1.0)])
+    assert v['feature_distance_m'] == pytest.approx(expected), hub

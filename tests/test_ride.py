@@ -249,3 +249,40 @@ def test_ride_in_a_window_turns_hops_and_stays_up(xvfb, tmp_path,
   assert not result['fallen']
   pixels = np.frombuffer(image.rgb, np.uint8).reshape(-1, 3)
   assert pixels.std(axis=0).min() > 10          # a rendered scene, not blank
+
+
+def test_after_the_bunny_hop_the_rider_pedals_again_and_the_endo_follows(bmx):
+  # The hop coasts (chain off); handing back re-engages the chain, so the
+  # rider can pedal down to the endo lift's speeds (2.5-3.5 m/s) and lift.
+  bmx.reset(seed=2)
+  ride_for(bmx, 1.5)
+  assert bmx.start_stunt('bunny_hop')[0]
+  ride_for(bmx, 6.0)
+  assert bmx.performed == ['bunny_hop'] and bmx.physics.chain_engaged()
+  bmx.change_speed(3.0 - bmx.speed)
+  for _ in range(500):
+    if bmx.start_stunt('endo_lift')[0]:
+      break
+    bmx.step()
+  assert bmx.stunt == 'endo_lift'
+  ride_for(bmx, 4.0)
+  assert bmx.performed == ['bunny_hop', 'endo_lift'] and not bmx.fallen
+  assert bmx.outcomes['endo_lift']['max_rear_height_m'] >= 0.2
+
+
+def test_a_stunt_learned_on_another_cycle_is_not_offered():
+  ride = controller.Ride('bmx', 'curb', stunts=['curb', 'bunny_hop'])
+  assert ride.unavailable['curb'] == 'learned on the road'
+  # On a terrain with a curb but no obstacle, the bunny hop is not armed
+  # against the curb: its approach is the 2 s coast.
+  assert ride.stunts['bunny_hop'].approach is None
+
+
+def test_the_balance_policy_can_change_to_one_with_the_same_states(road):
+  road.use_balance('zoo:stairs')
+  try:
+    assert road.active_policy is road.policy
+    with pytest.raises(config_lib.ConfigError, match='balance policy'):
+      road.use_balance('zoo:curb')
+  finally:
+    road.use_balance('zoo:balance_steer')

@@ -43,6 +43,8 @@ GUST_DURATION = 1.0         # s
 # settles from pedalling into the stunt's pose first (the bunny hop from the
 # ride: 38 of 40 start times land with 2 s, about 70% with 1 s).
 _APPROACH_SIGNALS = ('feature_distance_m', 'feature_time_s')
+_FEATURE_OF_TERRAIN = {'curb': 'curb', 'obstacle': 'obstacle',
+                       'stairs': 'steps'}
 APPROACH_S = 2.0
 
 
@@ -121,11 +123,15 @@ class Ride:
       self.unavailable[name] = f"learned on the {run['bike']['name']}"
       return
     spec = task_lib.TaskSpec.from_config(run['task'])
-    features = outcomes_lib.names(self.physics.scene.arena.features)
+    arena = self.physics.scene.arena.features
+    features = outcomes_lib.names(arena)
     phase, approach = 0, None
     first = spec.phases[0].end if spec.phases else {}
     if first.get('signal') in _APPROACH_SIGNALS:
-      if first['signal'] in features:
+      # Armed against the kind of feature it was learned on (the bunny
+      # hop's obstacle, not a curb that happens to be ahead).
+      own = _FEATURE_OF_TERRAIN.get(run['terrain']['kind'])
+      if own in arena:
         approach = dict(first)
       else:
         spec.phases = [dataclasses.replace(spec.phases[0],
@@ -279,6 +285,10 @@ class Ride:
                               self.task.control)
       self.task.set_command('handlebar', self.handlebar)
       self.task.targets.wheel_speed = self.speed
+      # A stunt that coasted (the bunny hop) leaves the chain off: without
+      # it the rider cannot pedal to the next stunt's speed.
+      if self.physics.has_chain() and not self.physics.chain_engaged():
+        self.physics.set_chain(True)
       self.active, self.active_policy = self.task, self.policy
 
   def status(self) -> Dict[str, float]:

@@ -287,6 +287,10 @@ class BikePhysics(mjcf.Physics):
     return self.raw_data.xpos[self._ix['frame']].copy()
 
   # ---- drivetrain and brakes ----------------------------------------------
+  def has_chain(self) -> bool:
+    """Whether the pedals drive a wheel through a chain (or directly)."""
+    return self._ix['chain'] is not None
+
   def chain_engaged(self) -> bool:
     """Whether the crank is coupled to the driven wheel."""
     return bool(self.raw_data.eq_active[self._ix['chain']])

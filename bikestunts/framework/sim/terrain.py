@@ -267,41 +267,63 @@ def course(name: str = 'course', curb_x: float = 8.0,
            step_count: int = 5, step_height: float = 0.15,
            step_depth: float = 0.8, width: float = 6.0,
            path=((0.0, 0.0), (40.0, 0.0)), goal=(40.0, 0.0),
-           goal_radius: float = 1.5) -> Arena:
+           goal_radius: float = 1.5, obstacle_x=None,
+           obstacle_height: float = 0.3) -> Arena:
   """A stunt course (the paper's video): a flat run-up at height 0, a curb
   UP of `curb_height` at x = `curb_x` onto a walk, a flight of `step_count`
   drops of `step_height` DOWN from x = `stairs_x` (treads `step_depth`
   long), then an open field, with the route (`path`, x-y waypoints) and
   the goal (a disc of `goal_radius` at `goal`) drawn on it (not collided
-  with). Features: the curb, the steps, the path and the goal."""
+  with). `step_count` 0: no stairs, the walk goes on; `obstacle_x`: a lying
+  cylinder `obstacle_height` thick across the run-up (the bunny hop's).
+  Features: the curb, the steps, the obstacle, the path and the goal."""
   if not 0 < curb_x < stairs_x:
     raise ValueError(f'course: need 0 < curb_x ({curb_x}) < stairs_x '
                      f'({stairs_x})')
+  if obstacle_x is not None and not 0 < obstacle_x < curb_x - 1.0:
+    raise ValueError(f'course: the obstacle (obstacle_x={obstacle_x}) must '
+                     f'lie on the run-up, before curb_x - 1 m')
   model = _base(name)
   _material(model, 'concrete', [0.62, 0.62, 0.6], [0.66, 0.66, 0.64],
             repeat=(1, 1), mark='edge', markrgb=[0.5, 0.5, 0.48])
   _material(model, 'stone', [0.55, 0.55, 0.52], [0.6, 0.6, 0.57],
             repeat=(2, 2), mark='edge', markrgb=[0.4, 0.4, 0.38])
-  bottom = curb_height - step_count * step_height
+  bottom = min(0.0, curb_height - step_count * step_height)
   _ground_geom(model, name='ground', type='plane', pos=[0, 0, bottom],
                size=[200.0, 200.0, PLANE_GRID])
-  back = 20.0
+  back, far = 20.0, 200.0
+  stairs_end = stairs_x + (step_count - 1) * step_depth if step_count else far
 
   def block(geom_name, x0, x1, top, material='ground'):
-    _ground_geom(model, name=geom_name, type='box', material=material,
-                 pos=[(x0 + x1) / 2, 0, (top + bottom) / 2],
-                 size=[(x1 - x0) / 2, width / 2, (top - bottom) / 2])
+    if top > bottom:
+      _ground_geom(model, name=geom_name, type='box', material=material,
+                   pos=[(x0 + x1) / 2, 0, (top + bottom) / 2],
+                   size=[(x1 - x0) / 2, width / 2, (top - bottom) / 2])
 
   block('run_up', -back, curb_x, 0.0)
-  block('walk', curb_x, stairs_x, curb_height, 'concrete')
+  block('walk', curb_x, stairs_x if step_count else far, curb_height,
+        'concrete')
   for i in range(1, step_count):
     x0 = stairs_x + (i - 1) * step_depth
     block(f'step{i}', x0, x0 + step_depth, curb_height - i * step_height,
           'stone')
+  features = {'curb': {'x': curb_x, 'height': curb_height}}
+  if step_count:
+    features['steps'] = {'edges': [stairs_x + i * step_depth
+                                   for i in range(step_count)],
+                         'height': step_height}
+  if obstacle_x is not None:
+    _material(model, 'clown', [0.85, 0.15, 0.1], [0.95, 0.85, 0.2],
+              repeat=(4, 1))
+    _ground_geom(model, name='obstacle', type='cylinder', material='clown',
+                 pos=[obstacle_x, 0, obstacle_height / 2],
+                 quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0],
+                 size=[obstacle_height / 2, 0.9])
+    features['obstacle'] = {'x': obstacle_x, 'height': obstacle_height,
+                            'geom': 'obstacle'}
   path = [tuple(map(float, p)) for p in path]
-  stairs_end = stairs_x + (step_count - 1) * step_depth
-  levels = ((curb_x, 0.0), (stairs_x, curb_height), (stairs_end, None),
-            (math.inf, bottom))   # (up to x, ground height; None: steps)
+  levels = ((curb_x, 0.0), (stairs_x if step_count else far, curb_height),
+            (stairs_end, None), (math.inf, bottom))  # (up to x, height)
   pieces = []
   for a, b in zip(path[:-1], path[1:]):   # split where the ground changes
     cuts = sorted({0.0, 1.0} | {(x - a[0]) / (b[0] - a[0]) for x, _ in
@@ -310,8 +332,7 @@ def course(name: str = 'course', curb_x: float = 8.0,
     for u0, u1 in zip(cuts[:-1], cuts[1:]):
       p0 = (a[0] + u0 * (b[0] - a[0]), a[1] + u0 * (b[1] - a[1]))
       p1 = (a[0] + u1 * (b[0] - a[0]), a[1] + u1 * (b[1] - a[1]))
-      mid = (p0[0] + p1[0]) / 2
-      z = next(h for x, h in levels if mid < x)
+      z = next(h for x, h in levels if (p0[0] + p1[0]) / 2 < x)
       if z is not None:
         pieces.append((p0, p1, z))
   for k, (a, b, z) in enumerate(pieces):   # the route, drawn, not collided
@@ -324,16 +345,14 @@ def course(name: str = 'course', curb_x: float = 8.0,
         pos=[(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, z + 0.002],
         euler=[0, 0, math.atan2(b[1] - a[1], b[0] - a[0])],
         size=[length / 2, 0.04, 0.002])
+  goal_z = next(h for x, h in levels if goal[0] < x)
   model.worldbody.add('geom', name='goal', type='cylinder', contype=0,
                       conaffinity=0, rgba=[0.9, 0.2, 0.15, 0.6],
-                      pos=[goal[0], goal[1], bottom + 0.01],
+                      pos=[goal[0], goal[1], (goal_z or bottom) + 0.01],
                       size=[goal_radius, 0.01])
-  edges = [stairs_x + i * step_depth for i in range(step_count)]
-  return Arena(model, features={
-      'curb': {'x': curb_x, 'height': curb_height},
-      'steps': {'edges': edges, 'height': step_height},
-      'path': path, 'goal': {'xy': tuple(map(float, goal)),
-                             'radius': goal_radius}})
+  features['path'] = path
+  features['goal'] = {'xy': tuple(map(float, goal)), 'radius': goal_radius}
+  return Arena(model, features=features)
 
 
 BUILDERS: Dict[str, Callable[..., Arena]] = {
