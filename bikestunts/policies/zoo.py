@@ -37,6 +37,13 @@ def path(name: str) -> str:
   return os.path.join(ZOO_DIR, name, 'best.policy')
 
 
+def run_config(name: str) -> dict:
+  """The composed config the zoo policy of task `name` was trained with."""
+  import yaml  # pylint: disable=import-outside-toplevel
+  with open(os.path.join(os.path.dirname(path(name)), 'run.yaml')) as f:
+    return yaml.safe_load(f)
+
+
 def resolve(value: str) -> str:
   """The file a policy reference names: `zoo:<task>` or a path."""
   if value.startswith(PREFIX):

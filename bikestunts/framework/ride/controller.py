@@ -14,11 +14,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
 from typing import Dict, List, Optional, Tuple, Union
 
 import numpy as np
-import yaml
 
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.sim import names as names_lib
@@ -69,16 +67,11 @@ class Stunt:
   approach: Optional[dict] = None
 
 
-def _run_config(name: str) -> dict:
-  with open(os.path.join(os.path.dirname(zoo.path(name)), 'run.yaml')) as f:
-    return yaml.safe_load(f)
-
-
 def available_stunts(bike: str) -> List[str]:
   """The zoo stunts (tasks with phases) trained on this cycle."""
   out = []
   for name in zoo.names():
-    run = _run_config(name)
+    run = zoo.run_config(name)
     if run['task'].get('phases') and run['bike']['name'] == bike:
       out.append(name)
   return out
@@ -97,7 +90,7 @@ class Ride:
 
   def __init__(self, bike: str = 'road', terrain: Union[str, dict] = 'flat',
                seed: int = 0, stunts: Optional[List[str]] = None):
-    cfg = _run_config(BALANCE)
+    cfg = zoo.run_config(BALANCE)
     cfg['bike'] = config_lib.load_config('bike', bike)
     cfg['terrain'] = (config_lib.load_config('terrain', terrain)
                       if isinstance(terrain, str) else dict(terrain))
@@ -118,7 +111,7 @@ class Ride:
     if name not in zoo.names():
       self.unavailable[name] = 'not in the zoo'
       return
-    run = _run_config(name)
+    run = zoo.run_config(name)
     if run['bike']['name'] != self.physics.scene.bike.name:
       self.unavailable[name] = f"learned on the {run['bike']['name']}"
       return
