@@ -286,3 +286,19 @@ def test_the_balance_policy_can_change_to_one_with_the_same_states(road):
       road.use_balance('zoo:curb')
   finally:
     road.use_balance('zoo:balance_steer')
+
+
+@pytest.mark.parametrize('args, message', [
+    (['bike=tandem'], "unknown bike 'tandem'"),
+    (['seed=-1'], 'seed=-1'),
+    (['duration=0'], 'duration=0: must be a number > 0'),
+    (['log=3'], 'log=3: must be the path of a JSON file'),
+    (['realtime=maybe'], "realtime='maybe': must be true or false"),
+    (['speed=3'], 'speed'),
+])
+def test_bad_ride_options_exit_2_before_any_window(args, message):
+  proc = subprocess.run([sys.executable, '-m', 'bikestunts.framework.apps.ride',
+                         *args], capture_output=True, text=True,
+                        env=dict(os.environ, DISPLAY=''))
+  assert proc.returncode == 2 and message in proc.stderr, proc.stderr
+  assert len(proc.stderr.strip().splitlines()) == 1

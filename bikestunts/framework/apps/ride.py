@@ -45,6 +45,12 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     seed = config_lib.check_int('seed', opts.seed, 0)
     if opts.duration is not None:
       config_lib.check_positive('duration', opts.duration)
+    if opts.log is not None and not isinstance(opts.log, str):
+      raise config_lib.ConfigError(f'log={config_lib.show(opts.log)}: must '
+                                   'be the path of a JSON file to write')
+    if not isinstance(opts.realtime, bool):
+      raise config_lib.ConfigError(
+          f'realtime={config_lib.show(opts.realtime)}: must be true or false')
     from bikestunts.framework.ride import controller  # pylint: disable=import-outside-toplevel
     from bikestunts.framework.ride import viewer  # pylint: disable=import-outside-toplevel
     ride = controller.Ride(opts.bike, opts.terrain, seed=seed)
