@@ -3,6 +3,7 @@
 # terrain and sets the rider's torque limits, Table 4) x policy x search x
 # evaluation back-end. Any value can be overridden on the command line.
 defaults:
+  - _self_          # first: every config below may set this file's keys (a task_algo file its validation, an experiment its budget)
   - bike: road
   - terrain: flat
   - rider: adult
@@ -12,8 +13,7 @@ defaults:
   - evaluator: process
   - optional task_algo: ${task}_${algo}   # per-combination overrides, if any
   - sim: default
-  - _self_
-  - experiment: null                      # ready-made studies (conf/experiment): last, so they may set this file's keys too
+  - experiment: null                      # ready-made studies (conf/experiment)
 
 seed: 0
 resume: false       # continue a killed run in the same output folder
