@@ -22,7 +22,7 @@ events:
   - {x: 16.0, gust: 1.0}             # 120 N for 1 s, the seed picks the side
   - {x: 21.0, speed: 4.0, balance: zoo:stairs}
   - {x: 33.0, balance: zoo:balance_steer}
-stills: [5.6, 7.6, 16.5, 27.5, 40.0, 61.0]
+stills: [5.6, 6.85, 16.5, 27.5, 40.0, 61.0]
 lookahead_m: 5.0          # pure pursuit: a 5 m look-ahead, handlebar = 0.25 x heading error
 steer_gain: 0.25
 time_limit_s: 60.0

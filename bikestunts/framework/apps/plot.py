@@ -40,6 +40,7 @@ TITLES = {
     'cma': 'CMA',
     'neat_fixed': 'NEAT without augmenting topology',
     'neat': 'NEAT',
+    'ppo': 'PPO (Stable-Baselines3)',
 }
 ORDER = ('cma', 'neat_fixed', 'neat')  # left to right, as in the paper
 # x axes: the tag each run's x values come from (None: the generation).

@@ -218,10 +218,11 @@ class Runner:
         reached = True
         break
     x, y = ride.physics.frame_position()[:2].tolist()
-    # The curb as the curb lift measured it; the stairs as the balance
-    # task did, since the last stunt handed back to it.
+    # The curb as the stunts measured it (the curb lift climbs it); the
+    # stairs as the balance task did, since the last stunt handed back.
     measured = dict(
-        curb_climbed=ride.outcomes.get('curb', {}).get('curb_climbed', 0.0),
+        curb_climbed=max((v.get('curb_climbed', 0.0)
+                          for v in ride.outcomes.values()), default=0.0),
         steps_descended=ride.task.outcomes.values.get('steps_descended',
                                                       0.0))
     return dict(course=course.name, seed=seed, reached_goal=reached,
