@@ -87,7 +87,9 @@ def test_a_stunt_is_refused_when_its_start_conditions_do_not_hold(curb, bmx):
   assert road.message == message and road.stunt is None
   ok, message = road.start_stunt('bunny_hop')
   assert not ok and message == 'bunny_hop: not in the zoo for this cycle'
-  assert bmx.unavailable == {} and 'curb' not in bmx.stunts
+  assert bmx.unavailable == {'curb_bmx': "needs terrain with ['curb_climbed'] "
+                                         '(this terrain has none)'}
+  assert 'curb' not in bmx.stunts
 
 
 def test_a_stunt_needing_a_terrain_feature_is_not_offered_without_it(road):

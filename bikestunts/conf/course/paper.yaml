@@ -4,18 +4,7 @@
 # policies were learned on it). bikestunts-course course=paper seed=N.
 name: paper
 bike: road
-terrain:
-  kind: course
-  curb_x: 7.0           # the curb face
-  curb_height: 0.12
-  stairs_x: 26.0        # the first drop
-  step_count: 5
-  step_height: 0.15
-  step_depth: 0.8
-  width: 12.0          # the walk and the stairs (a gust pushes the bike ~2 m aside)
-  path: [[0, 0], [31, 0], [37, 1.5], [44, -1.0], [51, 1.0], [56, 0], [64, 0]]
-  goal: [64, 0]
-  goal_radius: 1.5
+terrain: course         # conf/terrain/course.yaml: the run-up, curb, walk, stairs, route and goal
 speed: 3.0              # the curb lift's speeds (2.5-3.5 m/s)
 events:
   - {x: 1.0, stunt: curb}            # armed; it lifts 1.2 m before the curb

@@ -69,6 +69,8 @@ class Course:
       raise config_lib.ConfigError(f'{where}: unknown key(s) {unknown}; '
                                    f'valid: {list(COURSE_KEYS)}')
     terrain = cfg.get('terrain')
+    if isinstance(terrain, str):   # a conf/terrain config
+      terrain = config_lib.load_config('terrain', terrain)
     if not isinstance(terrain, Mapping) or terrain.get('kind') != 'course':
       raise config_lib.ConfigError(
           f'{where}.terrain: must be a terrain of kind course (got '
