@@ -10,8 +10,10 @@ g had ended by t (its `perf/wall_time_s`); it is scored by
 `bikestunts-eval`'s own `evaluate` on `--episodes` fresh starts (seed 0).
 Writes <out>/budget_curve.json (per algo, seed and time: the generation,
 wall time, simulated steps, success rate and mean |handlebar error|) and
-<out>/budget_curve.png (success against wall time and against simulated
-control steps, every algorithm on one axis).
+<out>/budget_curve.png (success and mean |handlebar error| against wall
+time and against simulated control steps, every algorithm on one axis;
+`--replot` redraws it from the JSON). A run's mean |error| averages the
+episodes while they lasted: a policy that falls early has a small one.
 """
 
 from __future__ import annotations
@@ -54,8 +56,14 @@ def main() -> None:
   parser.add_argument('--episodes', type=int, default=100)
   parser.add_argument('--workers', type=int, default=2)
   parser.add_argument('--out', required=True)
+  parser.add_argument('--replot', action='store_true',
+                      help='redraw <out>/budget_curve.png from its JSON')
   args = parser.parse_args()
   os.makedirs(args.out, exist_ok=True)
+  if args.replot:
+    with open(os.path.join(args.out, 'budget_curve.json')) as f:
+      _figure(json.load(f), os.path.join(args.out, 'budget_curve.png'))
+    return
   evaluator = evaluators.ProcessEvaluator(workers=args.workers)
   rows = []
   try:
@@ -88,32 +96,38 @@ def main() -> None:
 
 
 def _figure(rows, out: str) -> None:
+  """Success (top) and mean |handlebar error| (bottom) against wall-clock
+  budget (left) and simulated control steps (right), one line per algo."""
   import matplotlib  # pylint: disable=import-outside-toplevel
   matplotlib.use('Agg')
   import matplotlib.pyplot as plt  # pylint: disable=import-outside-toplevel
-  fig, axes = plt.subplots(1, 2, sharey=True, figsize=(10, 3.8))
-  algos = sorted({r['algo'] for r in rows})
-  for k, algo in enumerate(algos):
+  metrics = [('success', 'success on 100 fresh starts')]
+  if any(r['mean_abs_handlebar_error'] is not None for r in rows):
+    metrics.append(('mean_abs_handlebar_error', 'mean |handlebar error| (rad)'))
+  fig, axes = plt.subplots(len(metrics), 2, sharey='row', squeeze=False,
+                           figsize=(10, 3.6 * len(metrics)))
+  for k, algo in enumerate(sorted({r['algo'] for r in rows})):
     mine = [r for r in rows if r['algo'] == algo]
     times = sorted({r['time_s'] for r in mine})
-    mean = [np.mean([r['success'] for r in mine if r['time_s'] == t])
-            for t in times]
     steps = [np.mean([r['sim_steps'] for r in mine if r['time_s'] == t])
              for t in times]
-    label = plot.TITLES.get(algo, algo)
-    for r in mine:
-      axes[0].plot(r['time_s'], r['success'], '.', color=f'C{k}', alpha=0.4)
-      axes[1].plot(r['sim_steps'], r['success'], '.', color=f'C{k}',
-                   alpha=0.4)
-    axes[0].plot(times, mean, '-o', color=f'C{k}', label=label)
-    axes[1].plot(steps, mean, '-o', color=f'C{k}', label=label)
-  axes[0].set_xlabel('wall-clock budget (s, 2 cores)')
-  axes[1].set_xlabel('control steps simulated')
-  axes[1].set_xscale('log')
-  axes[0].set_ylabel('success on 100 fresh starts')
-  for ax in axes:
-    ax.grid(alpha=0.3)
-  axes[0].legend(loc='best', fontsize=8)
+    for row, (key, _) in zip(axes, metrics):
+      mean = [np.mean([r[key] for r in mine if r['time_s'] == t])
+              for t in times]
+      for r in mine:
+        row[0].plot(r['time_s'], r[key], '.', color=f'C{k}', alpha=0.4)
+        row[1].plot(r['sim_steps'], r[key], '.', color=f'C{k}', alpha=0.4)
+      label = plot.TITLES.get(algo, algo)
+      row[0].plot(times, mean, '-o', color=f'C{k}', label=label)
+      row[1].plot(steps, mean, '-o', color=f'C{k}', label=label)
+  for row, (_, label) in zip(axes, metrics):
+    row[0].set_ylabel(label)
+    row[1].set_xscale('log')
+    for ax in row:
+      ax.grid(alpha=0.3)
+  axes[-1][0].set_xlabel('wall-clock budget (s, 2 cores)')
+  axes[-1][1].set_xlabel('control steps simulated')
+  axes[0][0].legend(loc='best', fontsize=8)
   fig.tight_layout()
   fig.savefig(out, dpi=120)
   plt.close(fig)
