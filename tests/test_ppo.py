@@ -112,6 +112,8 @@ def test_a_ppo_run_is_scored_by_eval_and_drawn_by_plot(tmp_path):
     ('algo.learning_rate=0', 'algo.learning_rate=0: must be a number > 0'),
     ('algo.gamma=1.5', 'algo.gamma=1.5: must be in [0, 1]'),
     ('algo.n_envs=0', 'algo.n_envs'),
+    ('algo.ent_coef=-0.1', 'algo.ent_coef=-0.1: must be a number >= 0'),
+    ('algo.gae_lambda=-0.5', 'algo.gae_lambda=-0.5: must be in [0, 1]'),
     ('+algo.n_stepz=3', "unknown key(s) ['n_stepz']"),
     ('policy=mlp', 'use policy=sb3_mlp'),
 ])

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import inspect
 import json
 import random
 from typing import Any, Mapping, Sequence
@@ -33,12 +34,12 @@ from bikestunts.framework.search import algorithms
 
 VEC_ENVS = ('subproc', 'dummy')
 PPO_SALT = 0x9F0
-# Settings passed to SB3's PPO as they are: (name, minimum, kind).
-PPO_SETTINGS = (('n_steps', 2, int), ('batch_size', 2, int),
-                ('n_epochs', 1, int), ('learning_rate', 0.0, float),
-                ('gamma', 0.0, float), ('gae_lambda', 0.0, float),
-                ('clip_range', 0.0, float), ('ent_coef', 0.0, float),
-                ('vf_coef', 0.0, float), ('max_grad_norm', 0.0, float))
+# The settings `check` checks (the rest of the algo node: `checks.check_algo`).
+INTS = {'n_steps': 2, 'batch_size': 2, 'n_epochs': 1, 'n_envs': 1,
+        'iterations': 1}                       # name: minimum
+POSITIVE = ('learning_rate', 'clip_range')
+NONNEGATIVE = ('ent_coef', 'vf_coef', 'max_grad_norm')
+FRACTIONS = ('gamma', 'gae_lambda')            # in [0, 1]
 
 
 @contextlib.contextmanager
@@ -64,34 +65,30 @@ def _make_env(cfg_json: str):
 
 
 def check(algo: Mapping[str, Any]) -> None:
-  """Raises ConfigError for a bad PPO setting (conf/algo/ppo.yaml)."""
-  for name, minimum, kind in PPO_SETTINGS:
-    value = algo.get(name)
-    if value is None:
-      continue
-    if kind is int:
-      config_lib.check_int(f'algo.{name}', value, minimum)
-    elif isinstance(value, bool) or not isinstance(value, (int, float)) or (
-        not value > minimum if name in ('learning_rate', 'clip_range')
-        else not value >= minimum):
-      relation = '>' if name in ('learning_rate', 'clip_range') else '>='
+  """Raises ConfigError for a bad PPO setting (conf/algo/ppo.yaml); an
+  unset one takes `PpoSearch`'s default."""
+  settings = {name: p.default for name, p in inspect.signature(
+      PpoSearch.__init__).parameters.items()
+              if p.default is not inspect.Parameter.empty}
+  settings.update({k: v for k, v in algo.items() if v is not None})
+  for name, minimum in INTS.items():
+    config_lib.check_int(f'algo.{name}', settings[name], minimum)
+  for name in POSITIVE:
+    config_lib.check_positive(f'algo.{name}', settings[name])
+  for name in NONNEGATIVE + FRACTIONS:
+    value = config_lib.check_number(f'algo.{name}', settings[name])
+    if value < 0 or (name in FRACTIONS and value > 1):
+      bound = 'in [0, 1]' if name in FRACTIONS else 'a number >= 0'
       raise config_lib.ConfigError(
-          f'algo.{name}={config_lib.show(value)}: must be a number '
-          f'{relation} {minimum:g}')
-  for name in ('gamma', 'gae_lambda'):
-    if algo.get(name) is not None and not algo[name] <= 1.0:
-      raise config_lib.ConfigError(
-          f'algo.{name}={config_lib.show(algo[name])}: must be in [0, 1]')
-  config_lib.check_int('algo.n_envs', algo.get('n_envs', 2), 1)
-  config_lib.check_int('algo.iterations', algo.get('iterations', 1), 1)
-  if algo.get('vec_env', 'subproc') not in VEC_ENVS:
+          f'algo.{name}={config_lib.show(settings[name])}: must be {bound}')
+  if settings['vec_env'] not in VEC_ENVS:
     raise config_lib.ConfigError(
-        f"algo.vec_env={config_lib.show(algo.get('vec_env'))}: valid: "
+        f"algo.vec_env={config_lib.show(settings['vec_env'])}: valid: "
         f'{list(VEC_ENVS)}')
-  rollout = algo.get('n_steps', 1024) * algo.get('n_envs', 2)
-  if algo.get('batch_size', 64) > rollout:
+  rollout = settings['n_steps'] * settings['n_envs']
+  if settings['batch_size'] > rollout:
     raise config_lib.ConfigError(
-        f"algo.batch_size={algo.get('batch_size', 64)}: must be at most "
+        f"algo.batch_size={settings['batch_size']}: must be at most "
         f'algo.n_steps x algo.n_envs = {rollout}')
 
 
@@ -111,7 +108,9 @@ class PpoSearch(algorithms.Search):
       the result depends on it, not on the machine).
     vec_env: 'subproc' (one process per environment) or 'dummy' (all in
       this process); the same result either way.
-    **ppo: SB3 PPO settings (`PPO_SETTINGS`).
+    n_steps, batch_size, n_epochs, learning_rate, gamma, gae_lambda,
+      clip_range, ent_coef, vf_coef, max_grad_norm: SB3's PPO settings,
+      passed as they are.
   """
 
   def __init__(self, env_cfg: str, seed: int,
