@@ -26,7 +26,6 @@ bikestunts-eval score it).
 
 from __future__ import annotations
 
-import os
 from typing import Any, Mapping, Optional, Sequence
 
 import gymnasium
@@ -35,8 +34,6 @@ import numpy as np
 from bikestunts.framework import config as config_lib
 
 NAMESPACE = 'bikestunts'
-TASK_DIR = os.path.join(os.path.dirname(os.path.dirname(__file__)), 'conf',
-                        'task')
 
 
 def env_id(task: str) -> str:
@@ -46,7 +43,7 @@ def env_id(task: str) -> str:
 
 def task_names() -> list:
   """The task configs (conf/task/*.yaml)."""
-  return sorted(f[:-5] for f in os.listdir(TASK_DIR) if f.endswith('.yaml'))
+  return config_lib.config_names('task')
 
 
 class BikeEnv(gymnasium.Wrapper):
