@@ -240,26 +240,33 @@ def obstacle(name: str = 'obstacle', distance: float = 6.0,
     length: Extent across the path (y), m.
     depth: Extent along the path for a box, m.
   """
+  if shape not in ('box', 'cylinder'):
+    raise ValueError(f"obstacle shape {shape!r}; valid: ['box', 'cylinder']")
   model = _base(name)
+  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, PLANE_GRID])
+  return Arena(model, features={
+      'obstacle': _obstacle(model, distance, height, shape, length, depth)})
+
+
+def _obstacle(model, x: float, height: float, shape: str = 'cylinder',
+              length: float = 1.8, depth: float = 0.3) -> Dict[str, Any]:
+  """A clown-coloured obstacle across the path, on ground at height 0: a
+  lying cylinder (axis along y, diameter `height`) or a box; its feature."""
   model.asset.add('texture', name='clown', type='2d', builtin='checker',
                   rgb1=[0.85, 0.15, 0.1], rgb2=[0.95, 0.85, 0.2],
                   width=64, height=64)
   model.asset.add('material', name='clown', texture='clown',
                   texrepeat=[4, 1], reflectance=0.1)
-  _ground_geom(model, name='ground', type='plane', size=[200.0, 200.0, PLANE_GRID])
   if shape == 'cylinder':
     _ground_geom(model, name='obstacle', type='cylinder', material='clown',
-                 pos=[distance, 0, height / 2],
+                 pos=[x, 0, height / 2],
                  quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0],
                  size=[height / 2, length / 2])
-  elif shape == 'box':
-    _ground_geom(model, name='obstacle', type='box', material='clown',
-                 pos=[distance, 0, height / 2],
-                 size=[depth / 2, length / 2, height / 2])
   else:
-    raise ValueError(f"obstacle shape {shape!r}; valid: ['box', 'cylinder']")
-  return Arena(model, features={'obstacle': {'x': distance, 'height': height,
-                                             'geom': 'obstacle'}})
+    _ground_geom(model, name='obstacle', type='box', material='clown',
+                 pos=[x, 0, height / 2],
+                 size=[depth / 2, length / 2, height / 2])
+  return {'x': x, 'height': height, 'geom': 'obstacle'}
 
 
 def course(name: str = 'course', curb_x: float = 8.0,
@@ -313,14 +320,7 @@ def course(name: str = 'course', curb_x: float = 8.0,
                                    for i in range(step_count)],
                          'height': step_height}
   if obstacle_x is not None:
-    _material(model, 'clown', [0.85, 0.15, 0.1], [0.95, 0.85, 0.2],
-              repeat=(4, 1))
-    _ground_geom(model, name='obstacle', type='cylinder', material='clown',
-                 pos=[obstacle_x, 0, obstacle_height / 2],
-                 quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0],
-                 size=[obstacle_height / 2, 0.9])
-    features['obstacle'] = {'x': obstacle_x, 'height': obstacle_height,
-                            'geom': 'obstacle'}
+    features['obstacle'] = _obstacle(model, obstacle_x, obstacle_height)
   path = [tuple(map(float, p)) for p in path]
   levels = ((curb_x, 0.0), (stairs_x if step_count else far, curb_height),
             (stairs_end, None), (math.inf, bottom))  # (up to x, height)
