@@ -34,19 +34,14 @@ from bikestunts.framework.search import evaluators
 HISTORY = re.compile(r'^best_(\d+)\.policy$')
 
 
-def best_as_of(run_dir: str, t: float):
-  """(generation, policy path) of the best policy as of wall time t."""
-  wall = plot.read_scalars(run_dir, 'perf/wall_time_s')
-  done = [g for g, w in wall.items() if w <= t]
-  if not done:
-    return None, None
-  history = os.path.join(run_dir, 'history')
-  saved = sorted(int(m.group(1)) for m in map(HISTORY.match,
-                                              os.listdir(history)) if m)
-  kept = [g for g in saved if g <= max(done)]
+def best_as_of(run_dir: str, saved, last_done: int):
+  """(generation, policy path) of the best policy once generation
+  `last_done` had ended, from the `saved` history generations."""
+  kept = [g for g in saved if g <= last_done]
   if not kept:
     return None, None
-  return kept[-1], os.path.join(history, f'best_{kept[-1]:04d}.policy')
+  return kept[-1], os.path.join(run_dir, 'history',
+                                f'best_{kept[-1]:04d}.policy')
 
 
 def main() -> None:
@@ -73,11 +68,15 @@ def main() -> None:
           cfg = yaml.safe_load(f)
         wall = plot.read_scalars(run_dir, 'perf/wall_time_s')
         steps = plot.read_scalars(run_dir, 'perf/sim_steps')
+        saved = sorted(int(m.group(1)) for m in map(
+            HISTORY.match, os.listdir(os.path.join(run_dir, 'history'))) if m)
         for t in args.times:
-          generation, path = best_as_of(run_dir, t)
+          done = [g for g, w in wall.items() if w <= t]
+          generation, path = (best_as_of(run_dir, saved, max(done)) if done
+                              else (None, None))
           if path is None:
             continue
-          last = max(g for g, w in wall.items() if w <= t)
+          last = max(done)
           summary = evaluate.evaluate(cfg, policies.load(path),
                                       args.episodes, 0, evaluator)
           rows.append(dict(
