@@ -157,6 +157,17 @@ def test_joystick_events_steer_set_the_speed_and_start_stunts(bmx, tmp_path):
   assert bmx.stunt == 'bunny_hop'
 
 
+def test_the_curb_key_starts_the_curb_lift_of_this_cycle():
+  from bikestunts.framework.ride import viewer  # pylint: disable=import-outside-toplevel
+  terrain = dict(config_lib.load_config('terrain', 'curb'), distance=7.0)
+  ride = controller.Ride('bmx', terrain, seed=2, stunts=['curb', 'curb_bmx'])
+  ride.change_speed(-1.0)   # the curb lifts' speeds, 2.5-3.5 m/s
+  ride_for(ride, 1.0)       # (the curb is 7 m ahead)
+  session = viewer.Session(ride)
+  assert session.apply(ord('C')) == 'curb_bmx'
+  assert ride.stunt == 'curb_bmx' and ride.message == 'curb_bmx: armed'
+
+
 # ---- the window ---------------------------------------------------------------
 
 def _xdotool(display, *args):

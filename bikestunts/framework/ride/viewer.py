@@ -32,8 +32,11 @@ STEP_BUDGET = 0.1     # s of wall time stepping between two frames at most
 # loop restores after each of our keys, or bind nothing (L, N).
 KEY_LEFT, KEY_RIGHT, KEY_DOWN, KEY_UP = 263, 262, 264, 265
 KEY_BACKSPACE, KEY_SPACE = 259, 32
-STUNT_KEYS = {ord('C'): 'curb', ord('H'): 'bunny_hop', ord('E'): 'endo_lift',
-              ord('L'): 'wheelie', ord('N'): 'pivot'}
+# Each key's stunt: the first of its zoo entries this cycle has (the curb
+# lift is `curb` on the road bike, `curb_bmx` on the BMX).
+STUNT_KEYS = {ord('C'): ('curb', 'curb_bmx'), ord('H'): ('bunny_hop',),
+              ord('E'): ('endo_lift',), ord('L'): ('wheelie',),
+              ord('N'): ('pivot',)}
 KEY_GUST = ord('B')
 
 # Joystick buttons: the keys they press.
@@ -97,8 +100,10 @@ class Session:
       ride.change_speed(SPEED_STEP if key == KEY_UP else -SPEED_STEP)
       return 'speed'
     if key in STUNT_KEYS:
-      ride.start_stunt(STUNT_KEYS[key])
-      return STUNT_KEYS[key]
+      names = STUNT_KEYS[key]
+      name = next((n for n in names if n in ride.stunts), names[0])
+      ride.start_stunt(name)
+      return name
     if key == KEY_GUST:
       ride.gust()
       return 'gust'
