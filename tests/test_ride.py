@@ -272,7 +272,7 @@ def test_after_the_bunny_hop_the_rider_pedals_again_and_the_endo_follows(bmx):
   assert bmx.start_stunt('bunny_hop')[0]
   ride_for(bmx, 6.0)
   assert bmx.performed == ['bunny_hop'] and bmx.physics.chain_engaged()
-  bmx.change_speed(3.0 - bmx.speed)
+  bmx.set_speed(3.0)
   for _ in range(500):
     if bmx.start_stunt('endo_lift')[0]:
       break

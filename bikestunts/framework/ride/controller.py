@@ -39,7 +39,7 @@ GUST_DURATION = 1.0         # s
 # can hit to the centimetre); elsewhere the approach (with its start
 # settings, e.g. the bunny hop's coasting) lasts APPROACH_S: the rider
 # settles from pedalling into the stunt's pose first (the bunny hop from the
-# ride: 38 of 40 start times land with 2 s, about 70% with 1 s).
+# ride: 36 of 40 start times land with 2 s, 31 with 1 s; tests/test_ride.py).
 _APPROACH_SIGNALS = ('feature_distance_m', 'feature_time_s')
 _FEATURE_OF_TERRAIN = {'curb': 'curb', 'obstacle': 'obstacle',
                        'stairs': 'steps'}
@@ -200,6 +200,10 @@ class Ride:
     self.speed = float(np.clip(self.speed + delta, *SPEED_LIMITS))
     if self.stunt is None:
       self.task.targets.wheel_speed = self.speed
+
+  def set_speed(self, speed: float) -> None:
+    """Sets the desired speed, m/s (within SPEED_LIMITS)."""
+    self.change_speed(speed - self.speed)
 
   def gust(self, direction: float = 1.0) -> None:
     """A sideways gust on the rider and the bike for GUST_DURATION s,

@@ -34,8 +34,6 @@ import numpy as np
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.ride import controller as controller_lib
 
-# What the result reports of the terrain (tasks/outcomes.py).
-FEATURE_OUTCOMES = ('curb_climbed', 'steps_descended')
 STEER_LIMIT = 0.2   # rad: the handlebar commands balance_steer learned
 EVENT_KEYS = ('x', 'stunt', 'gust', 'balance', 'speed')
 COURSE_KEYS = ('name', 'bike', 'terrain', 'speed', 'events', 'stills',
@@ -177,7 +175,7 @@ class Runner:
     course, ride = self.course, self.ride
     ride.use_balance('zoo:' + controller_lib.BALANCE)
     ride.reset(seed)
-    ride.change_speed(course.speed - ride.speed)
+    ride.set_speed(course.speed)
     rng = np.random.default_rng(seed)
     side = 1.0 if rng.uniform() < 0.5 else -1.0
     shift = rng.uniform(-1.0, 1.0) * course.gust_jitter_m
@@ -191,7 +189,7 @@ class Runner:
       while pending and x >= pending[0]['x']:
         event = pending.pop(0)
         if 'speed' in event:
-          ride.change_speed(event['speed'] - ride.speed)
+          ride.set_speed(event['speed'])
         if 'balance' in event:
           ride.use_balance(event['balance'])
         if 'gust' in event:   # logged with the side it blew to
@@ -230,7 +228,7 @@ class Runner:
     return dict(course=course.name, seed=seed, reached_goal=reached,
                 time_s=round(ride.time, 2), falls=int(ride.fallen),
                 message=ride.message, performed=list(ride.performed),
-                **{k: measured.get(k, 0.0) for k in FEATURE_OUTCOMES},
+                **measured,
                 position=[round(x, 2), round(y, 2)],
                 goal_distance_m=round(math.hypot(x - gx, y - gy), 2),
                 waiting_for=waiting, events=log)

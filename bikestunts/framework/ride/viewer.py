@@ -125,8 +125,7 @@ class Session:
         self.ride.set_handlebar(-value * controller_lib.HANDLEBAR_LIMIT)
       elif kind == 'axis' and number == 1:
         low, high = controller_lib.SPEED_LIMITS
-        self.ride.change_speed(low + (1 - value) / 2 * (high - low)
-                               - self.ride.speed)
+        self.ride.set_speed(low + (1 - value) / 2 * (high - low))
       elif kind == 'button' and value and number in JOYSTICK_BUTTONS:
         self.apply(JOYSTICK_BUTTONS[number])
 
