@@ -136,6 +136,6 @@ def test_overrides_compose_as_on_the_train_command_line():
     (dict(render_mode='human'), "render_mode='human': valid: None, rgb_array"),
 ])
 def test_bad_input_is_a_config_error_before_any_simulation(kwargs, message):
-  with pytest.raises(config_lib.ConfigError, match=None) as error:
+  with pytest.raises(config_lib.ConfigError) as error:
     gym_env.make(**kwargs)
   assert message in str(error.value)
