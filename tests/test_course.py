@@ -129,6 +129,8 @@ def test_the_app_films_a_strip_and_scores_several_seeds(tmp_path):
     (['course=moon'], "unknown course 'moon'"),
     (['seeds=3', 'video=a.mp4'], 'video= and strip= film one run'),
     (['sede=3'], 'sede'),
+    (['strip=3'], 'strip=3: must be the path of a file to write'),
+    (['seeds=0'], 'seeds=0'),
 ])
 def test_bad_options_exit_2_with_one_line(args, message):
   proc = subprocess.run([os.path.join(BIN, 'bikestunts-course'), *args],

@@ -71,3 +71,12 @@ def test_cli_fails_without_runs(tmp_path):
       [os.path.join(BIN, 'bikestunts-plot'), f'root={tmp_path}'],
       capture_output=True, text=True, check=False)
   assert proc.returncode != 0 and 'no runs' in proc.stderr
+
+
+def test_cli_names_a_bad_x_axis(study):
+  proc = subprocess.run(
+      [os.path.join(BIN, 'bikestunts-plot'), f'root={study}', 'x=time'],
+      capture_output=True, text=True, check=False)
+  assert proc.returncode == 2
+  assert "x='time': valid: ['generation', 'wall_time', 'sim_steps']" in (
+      proc.stderr)

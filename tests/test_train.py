@@ -99,6 +99,8 @@ def test_a_time_limit_stops_the_run_and_keeps_each_better_policy(tmp_path):
 
 @pytest.mark.parametrize('overrides,message', [
     (['time_limit_s=-5'], 'time_limit_s=-5'),
+    (['algo=cma', 'policy=mlp', 'policy.output=relu'],
+     "policy.output='relu': valid: ['tanh', 'clip']"),
     (['algo=cma', 'policy=neat'], 'use policy= one of'),
     (['algo=neat', 'policy=spline'], 'use policy=neat'),
     (['task=balance_steer', 'bike=unicycle'], "needs a cycle with steer"),

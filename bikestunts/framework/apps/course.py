@@ -66,6 +66,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     seed = config_lib.check_int('seed', opts.seed, 0)
     seeds = (None if opts.seeds is None
              else config_lib.check_int('seeds', opts.seeds, 1))
+    for key in ('video', 'strip'):
+      if opts[key] is not None and not isinstance(opts[key], str):
+        raise config_lib.ConfigError(
+            f'{key}={config_lib.show(opts[key])}: must be the path of a file '
+            'to write')
     if seeds and (opts.video or opts.strip):
       raise config_lib.ConfigError('video= and strip= film one run: drop '
                                    'seeds= (or give seed=N instead)')
