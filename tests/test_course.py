@@ -150,3 +150,13 @@ def test_three_different_stunts_chain_in_at_least_half_of_20_seeds():
           and r['performed'] == ['bunny_hop', 'endo_lift', 'curb_bmx']]
   assert len(done) >= 10, [(r['seed'], r['performed'], r['position'])
                            for r in results]
+
+
+@pytest.mark.parametrize('layout, message', [
+    (dict(curb_x=30.0, stairs_x=20.0), 'need 0 < curb_x (30.0) < stairs_x'),
+    (dict(curb_x=7.0, obstacle_x=6.5), 'must lie on the run-up'),
+])
+def test_a_course_terrain_that_does_not_fit_is_refused(layout, message):
+  with pytest.raises(ValueError) as error:
+    terrain_lib.build(dict(kind='course', **layout))
+  assert message in str(error.value)
