@@ -29,7 +29,8 @@ def _build(task):
 
 
 @pytest.fixture(scope='module', params=['curb', 'endo_lift', 'pivot',
-                                        'bunny_hop', 'stairs'])
+                                        'bunny_hop', 'stairs',
+                                        'endo_lift_recover'])
 def stunt(request):
   task, physics = _build(request.param)
   task.initialize_episode(physics)
@@ -37,7 +38,7 @@ def stunt(request):
 
 
 def sample(hf=0.0, hr=0.0, cf=None, cr=None, xf=1.0, xr=0.0, zf=0.0, zr=0.0,
-           yaw=0.0, xy=(0.0, 0.0), touched=False):
+           yaw=0.0, xy=(0.0, 0.0), touched=False, roll=0.0, yaw_rate=0.0):
   """A step's sample; a tire below 2 cm is in contact unless told."""
   return outcomes_lib.Sample(
       height={'front_wheel': hf, 'rear_wheel': hr},
@@ -45,7 +46,8 @@ def sample(hf=0.0, hr=0.0, cf=None, cr=None, xf=1.0, xr=0.0, zf=0.0, zr=0.0,
                'rear_wheel': hr < 0.02 if cr is None else cr},
       hub_x={'front_wheel': xf, 'rear_wheel': xr},
       bottom_z={'front_wheel': zf, 'rear_wheel': zr}, yaw=yaw,
-      xy=np.array(xy, float), touched_obstacle=touched)
+      xy=np.array(xy, float), touched_obstacle=touched, roll=roll,
+      yaw_rate=yaw_rate)
 
 
 def run(task, samples, fall_at=None):
@@ -116,6 +118,21 @@ def test_distance_and_upright_after_a_fall(stunt):
   v = run(task, traj, fall_at=50)
   assert v['upright_s'] == pytest.approx(0.49)     # the fall step is not up
   assert v['distance_m'] == pytest.approx(50 * 0.05)
+
+
+def test_settled_counts_the_last_unbroken_calm_time(stunt):
+  """Settled: both tires down, lean <= 0.1 rad, yaw rate <= 0.3 rad/s;
+  any step outside restarts the count."""
+  _, task = stunt
+  calm = sample(roll=0.09, yaw_rate=-0.29)
+  v = run(task, [calm] * 31)
+  assert v['settled_s'] == pytest.approx(0.30)
+  for upset in (sample(roll=-0.11), sample(yaw_rate=0.31),
+                sample(hr=0.05)):
+    v = run(task, [calm] * 31 + [upset] + [calm] * 12)
+    assert v['settled_s'] == pytest.approx(0.12), upset
+  v = run(task, [calm] * 31, fall_at=20)   # a fall ends it
+  assert v['settled_s'] == 0.0
 
 
 def test_curb_outcomes():
@@ -197,6 +214,8 @@ GOOD = {
     'curb': dict(curb_climbed=1.0, after_climb_s=3.0),
     'endo_lift': dict(max_rear_height_m=0.2, phases_completed=2.0,
                       max_front_height_m=0.05),
+    'endo_lift_recover': dict(max_rear_height_m=0.2, phases_completed=3.0,
+                              max_front_height_m=0.05, settled_s=1.0),
     'pivot': dict(rear_up_turn_deg=150.0, after_landing_s=2.0),
     'bunny_hop': dict(obstacle_passed=1.0, obstacle_touched=0.0,
                       after_landing_s=2.0, both_up_s=0.1),
@@ -206,6 +225,10 @@ BAD = {   # each alone fails the rule
     'curb': [dict(curb_climbed=0.0), dict(after_climb_s=2.99)],
     'endo_lift': [dict(max_rear_height_m=0.199), dict(phases_completed=1.0),
                   dict(max_front_height_m=0.051)],
+    'endo_lift_recover': [dict(max_rear_height_m=0.199),
+                          dict(phases_completed=2.0),
+                          dict(max_front_height_m=0.051),
+                          dict(settled_s=0.99)],
     'pivot': [dict(rear_up_turn_deg=149.0), dict(after_landing_s=1.99)],
     'bunny_hop': [dict(obstacle_passed=0.0), dict(obstacle_touched=1.0),
                   dict(after_landing_s=1.99), dict(both_up_s=0.0)],

@@ -17,6 +17,7 @@ tire (`BikePhysics.tire_height`); a tire is *up* at 2 cm or more.
 | rear_up_turn_deg | largest |yaw change| within one rear-up run (a pivot), deg |
 | distance_m | horizontal distance of the frame from its start, m |
 | after_landing_s | time upright since both tires came down after the last tire-up run of 0.1 s or more (0 if none), s |
+| settled_s | time, up to now, that the cycle has been settled: upright, every tire on the ground, lean at most 0.1 rad, yaw rate at most 0.3 rad/s (0 when it is not): ready for the next stunt, s |
 | phases_completed | phases of the task that ended upright (0 without phases) |
 | front_climbed, curb_climbed | the front tire / both tires on top of the curb (0 or 1; curb terrain) |
 | after_climb_s | time upright since both tires were on the curb, s |
@@ -42,11 +43,13 @@ from bikestunts.tasks import states as states_lib
 
 UP = 0.02          # m: a tire at this height or more is up
 LANDING_MIN = 0.1  # s: a tire-up run this long ends in a landing
+SETTLED_ROLL = 0.1       # rad: settled (`settled_s`) at most this lean
+SETTLED_YAW_RATE = 0.3   # rad/s: and at most this turning rate
 
 COMMON = ('upright_s', 'front_up_s', 'rear_up_s', 'both_up_s',
           'max_front_height_m', 'max_rear_height_m', 'max_clearance_m',
           'heading_change_deg', 'rear_up_turn_deg', 'distance_m',
-          'after_landing_s', 'phases_completed')
+          'after_landing_s', 'settled_s', 'phases_completed')
 _AHEAD = ('feature_distance_m', 'feature_time_s')
 BY_FEATURE = {
     'curb': ('front_climbed', 'curb_climbed', 'after_climb_s', *_AHEAD),
@@ -87,6 +90,8 @@ class Sample:
   xy: Any
   touched_obstacle: bool = False
   speed: float = 0.0
+  roll: float = 0.0
+  yaw_rate: float = 0.0
 
 
 class Outcomes:
@@ -162,7 +167,8 @@ class Outcomes:
         bottom_z=({w: physics.tire_bottom(w)[2] for w in self._wheels}
                   if self._need_bottom else {}),
         yaw=physics.yaw(), xy=(x, y), touched_obstacle=touched,
-        speed=physics.forward_speed())
+        speed=physics.forward_speed(), roll=physics.roll(),
+        yaw_rate=physics.yaw_rate())
 
   def update(self, physics, time: float, upright: bool,
              contacts=None, context=None) -> None:
@@ -205,6 +211,10 @@ class Outcomes:
         self._was_up = False
     if self._landed_at is not None and upright:
       v['after_landing_s'] = time - self._landed_at
+    settled = (upright and all(m.contact.values())
+               and abs(m.roll) <= SETTLED_ROLL
+               and abs(m.yaw_rate) <= SETTLED_YAW_RATE)
+    v['settled_s'] = v['settled_s'] + self.dt if settled else 0.0
     self._features(m, time, upright)
 
   def _run(self, key: str, on: bool, name: str) -> None:
