@@ -8,6 +8,7 @@ from omegaconf import OmegaConf
 from bikestunts import policies
 from bikestunts.framework.config import ConfigError
 from bikestunts.policies import zoo as zoo_lib
+from bikestunts.tasks import phases as phases_lib
 from bikestunts.tasks import rollout
 from bikestunts.tasks import trajectory
 
@@ -284,3 +285,55 @@ def test_phases_completed_counts_as_each_phase_ends():
     assert completed in (phase, phase + 1.0)
     assert completed >= step_phase
   assert seen[49][2] == 1.0 and seen[48][2] == 0.0   # the approach: 0.5 s
+
+
+# ---- replaying a trained stunt (recovery controllers) -----------------------
+
+def test_a_replay_stands_for_the_stunts_phases_frozen():
+  phases = phases_lib.expand_replays(
+      [{'replay': 'zoo:endo_lift', 'until': 'lift'}, {'name': 'recover'}],
+      'task.phases')
+  assert [p['name'] for p in phases] == ['approach', 'lift', 'recover']
+  approach, lift, _ = phases
+  assert approach['frozen'] == ['zoo:balance_steer']     # as it was
+  assert lift['frozen'] == ['zoo:balance_steer', 'zoo:endo_lift']
+  assert not approach['search'] and not lift['search']
+  assert approach['reward'] == lift['reward'] == []
+  run = zoo_lib.run_config('endo_lift')['task']['phases']
+  assert lift['start'] == run[1]['start'] and lift['end'] == run[1]['end']
+  assert approach['hold'] == run[0]['hold']
+  whole = phases_lib.expand_replays([{'replay': 'zoo:endo_lift'}], 'p')
+  assert [p['name'] for p in whole] == ['approach', 'lift', 'recover']
+
+
+@pytest.mark.parametrize('entry,message', [
+    ({'replay': 'zoo:endo_lift', 'until': 'landing'},
+     r"until='landing': not a phase of zoo:endo_lift; valid: "
+     r"\['approach', 'lift', 'recover'\]"),
+    ({'replay': 'zoo:balance_steer'}, 'has no phases to replay'),
+    ({'replay': 'zoo:endo_lift', 'end': {'time': 1}},
+     r"unknown key\(s\) \['end'\] beside replay"),
+    ({'replay': 'zoo:nothing'}, 'no such zoo policy'),
+])
+def test_a_bad_replay_fails_at_config_time(entry, message):
+  cfg = _cfg('endo_lift_recover')
+  cfg['task']['phases'][0] = entry
+  with pytest.raises(ConfigError, match=message):
+    rollout.build(cfg)
+
+
+def test_the_replayed_stunt_moves_exactly_as_the_stunt():
+  """endo_lift_recover's first 1.5 s are zoo:endo_lift's own episode (on
+  the same flat ground, same seed), step for step."""
+  rows = {}
+  for name, policy in (('endo_lift', policies.load(zoo_lib.path(
+      'endo_lift'))), ('endo_lift_recover', Clock(1, 0.0))):
+    task, physics = rollout.build(_cfg(name, 'terrain=flat'))
+    rec = trajectory.Recorder()
+    rollout.run_episode(task, physics, policy, 3, recorder=rec)
+    rows[name] = rec.arrays()
+  n = 150   # the approach and the lift
+  a, b = rows['endo_lift'], rows['endo_lift_recover']
+  assert (a['phase'][:n] == b['phase'][:n]).all() and a['phase'][n - 1] == 1
+  np.testing.assert_array_equal(a['cycle_qpos'][:n], b['cycle_qpos'][:n])
+  assert b['phase'][n] == 2 and len(b['phase']) > n

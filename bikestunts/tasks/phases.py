@@ -35,6 +35,13 @@ phases:
   an outcome, tasks/outcomes.py) going `above` or `below` a value; the
   first met ends the phase. No `end`: the phase runs to the horizon.
 
+An entry `{replay: zoo:<stunt>, until: <phase>}` stands for that trained
+stunt's phases, up to and including `until` (default: all), replayed
+frozen: each runs as in the stunt's run, its searched phase driven by the
+stunt's policy, and pays no reward. A task that follows it with its own
+searched phase learns what comes after the stunt (a recovery controller,
+conf/task/endo_lift_recover.yaml) from the states the stunt leaves.
+
 Actions that no source drives in a phase are not applied: their targets
 stay where they were.
 """
@@ -58,6 +65,7 @@ from bikestunts.tasks import states as states_lib
 START_KEYS = ('seated', 'pelvis', 'torso', 'wheel_speed', 'handlebar',
               'front_brake', 'chain')
 END_KEYS = ('time', 'signal', 'above', 'below')
+REPLAY_KEYS = ('replay', 'until')
 
 
 @dataclasses.dataclass
@@ -85,14 +93,8 @@ class Frozen:
     return self.policy.act(time, obs)
 
 
-@functools.lru_cache(maxsize=16)
-def load_frozen(source: str) -> Frozen:
-  """Loads `zoo:<task>` or a policy file with the run.yaml beside it.
-
-  Raises:
-    ConfigError: if the file, its run.yaml, or its states or actions are
-      missing.
-  """
+def _run_task(source: str) -> tuple:
+  """(policy path, task config of the run.yaml beside it) of `source`."""
   path = zoo.resolve(source)
   run = os.path.join(os.path.dirname(path), 'run.yaml')
   if not os.path.isfile(path) or not os.path.isfile(run):
@@ -101,10 +103,61 @@ def load_frozen(source: str) -> Frozen:
         f'beside it ({path}); valid zoo policies: '
         f'{[zoo.PREFIX + n for n in zoo.names()]}')
   with open(run) as f:
-    task = yaml.safe_load(f)['task']
+    return path, yaml.safe_load(f)['task']
+
+
+@functools.lru_cache(maxsize=16)
+def load_frozen(source: str) -> Frozen:
+  """Loads `zoo:<task>` or a policy file with the run.yaml beside it.
+
+  Raises:
+    ConfigError: if the file, its run.yaml, or its states or actions are
+      missing.
+  """
+  path, task = _run_task(source)
   policy = policies.load(path)
   return Frozen(source, policy, tuple(states_lib.lookup(task['states'])),
                 tuple(task['actions']))
+
+
+def expand_replays(cfgs: Sequence[Any], where: str) -> List[Any]:
+  """The phase configs with each `replay` entry replaced by the phases it
+  stands for (see the module docstring).
+
+  Raises:
+    ConfigError: for a replay of a run without phases, an unknown `until`
+      phase, or other keys beside `replay` and `until`.
+  """
+  out = []
+  for k, cfg in enumerate(cfgs or ()):
+    if not (isinstance(cfg, Mapping) and 'replay' in cfg):
+      out.append(cfg)
+      continue
+    at = f'{where}[{k}]'
+    unknown = sorted(set(cfg) - set(REPLAY_KEYS))
+    if unknown:
+      raise config_lib.ConfigError(
+          f'{at}: unknown key(s) {unknown} beside replay; valid: '
+          f'{list(REPLAY_KEYS)}')
+    source = cfg['replay']
+    phases = expand_replays(_run_task(source)[1].get('phases'), at)
+    names = [p['name'] for p in phases]
+    if not names:
+      raise config_lib.ConfigError(
+          f'{at}.replay={source!r}: that run has no phases to replay')
+    until = cfg.get('until', names[-1])
+    if until not in names:
+      raise config_lib.ConfigError(
+          f'{at}.until={config_lib.show(until)}: not a phase of {source}; '
+          f'valid: {names}')
+    for phase in phases[:names.index(until) + 1]:
+      phase = dict(phase)
+      frozen = phase.get('frozen') or []
+      frozen = [frozen] if isinstance(frozen, str) else list(frozen)
+      if phase.get('search', True):   # the stunt's own searched policy
+        frozen.append(source)
+      out.append(dict(phase, search=False, frozen=frozen, reward=[]))
+  return out
 
 
 def parse(cfgs: Sequence[Mapping[str, Any]], searched: Sequence[str],
@@ -120,7 +173,7 @@ def parse(cfgs: Sequence[Mapping[str, Any]], searched: Sequence[str],
     ConfigError: naming the phase and key that are wrong and what is valid.
   """
   out, seen = [], set()
-  for k, cfg in enumerate(cfgs or ()):
+  for k, cfg in enumerate(expand_replays(cfgs, where)):
     at = f'{where}[{k}]'
     spec = config_lib.from_mapping(PhaseSpec, cfg, at)
     at = f'{where}.{spec.name}'
