@@ -92,6 +92,22 @@ def test_a_stunt_is_refused_when_its_start_conditions_do_not_hold(curb, bmx):
   assert 'curb' not in bmx.stunts
 
 
+def test_a_stunt_waits_until_the_bike_goes_straight(bmx):
+  # Settled, as the outcome settled_s counts it: lean <= 0.1 rad, yaw rate
+  # <= 0.3 rad/s (a turning bike lifted into an endo went over).
+  bmx.reset(seed=2)
+  bmx.set_handlebar(0.2)
+  ride_for(bmx, 2.0)
+  assert abs(bmx.physics.yaw_rate()) > 0.3
+  ok, message = bmx.start_stunt('bunny_hop')
+  assert not ok and message.startswith(
+      'bunny_hop: needs the bike upright and going straight (leaning '), message
+  assert 'deg/s)' in message
+  bmx.set_handlebar(0.0)
+  ride_for(bmx, 3.0)
+  assert bmx.start_stunt('bunny_hop')[0], bmx.message
+
+
 def test_a_stunt_needing_a_terrain_feature_is_not_offered_without_it(road):
   ride = road
   assert 'curb' not in ride.stunts

@@ -67,6 +67,11 @@ def names(features: Mapping[str, Any]) -> tuple:
   return tuple(out)
 
 
+def calm(roll: float, yaw_rate: float) -> bool:
+  """Lean and turning rate small enough to count as settled (rad, rad/s)."""
+  return abs(roll) <= SETTLED_ROLL and abs(yaw_rate) <= SETTLED_YAW_RATE
+
+
 def check_names(used: Sequence[str], available: Sequence[str],
                 where: str) -> None:
   """Raises ConfigError for an outcome that is unknown or not measured on
@@ -211,9 +216,8 @@ class Outcomes:
         self._was_up = False
     if self._landed_at is not None and upright:
       v['after_landing_s'] = time - self._landed_at
-    settled = (upright and all(m.contact.values())
-               and abs(m.roll) <= SETTLED_ROLL
-               and abs(m.yaw_rate) <= SETTLED_YAW_RATE)
+    settled = upright and all(m.contact.values()) and calm(m.roll,
+                                                           m.yaw_rate)
     v['settled_s'] = v['settled_s'] + self.dt if settled else 0.0
     self._features(m, time, upright)
 

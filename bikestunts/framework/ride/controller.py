@@ -30,7 +30,6 @@ from bikestunts.tasks import rollout
 BALANCE = 'balance_steer'
 HANDLEBAR_LIMIT = 0.3       # rad: the commanded angles balance_steer learned (±0.2)
 SPEED_LIMITS = (2.0, 6.0)   # m/s: the desired speeds offered
-MAX_START_ROLL = 0.1        # rad: stunts start from an upright bike
 GUST_FORCE = 120.0          # N, sideways on the rider's torso and the frame
 GUST_DURATION = 1.0         # s
 # A first phase that ends on the terrain feature ahead is the approach: on
@@ -236,9 +235,12 @@ class Ride:
                                                      'front_wheel')]
     if max(heights) >= outcomes_lib.UP:
       return self._say(False, f'{name}: needs both wheels down')
-    if abs(self.physics.roll()) > MAX_START_ROLL:
-      return self._say(False, f'{name}: needs the bike upright (leaning '
-                              f'{math.degrees(self.physics.roll()):.0f} deg)')
+    roll, yaw_rate = self.physics.roll(), self.physics.yaw_rate()
+    if not outcomes_lib.calm(roll, yaw_rate):
+      return self._say(False, f'{name}: needs the bike upright and going '
+                              f'straight (leaning {math.degrees(roll):.0f} '
+                              f'deg, turning {math.degrees(yaw_rate):.0f} '
+                              'deg/s)')
     if stunt.approach is not None:
       ahead = self.task.outcomes.values.get(stunt.approach['signal'], 0.0)
       if not ahead > stunt.approach['below']:
