@@ -15,7 +15,7 @@ from bikestunts.framework.search import evaluators
 # A few fresh episodes per zoo task (the eval seed is not the training's),
 # and the share of them that must succeed.
 CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
-          'curb_bmx': (4, 1.0),
+          'curb_bmx': (4, 1.0), 'endo_lift_recover': (4, 1.0),
           'pivot_balance': (4, 0.75), 'bunny_hop': (6, 0.5),
           'balance_steer_bumpy': (4, 0.75), 'stairs': (4, 1.0),
           'high_wheeler': (4, 1.0), 'unicycle': (6, 0.5)}
@@ -60,7 +60,8 @@ def test_eval_scores_a_zoo_policy_by_name(capsys):
   assert line['policy'] == runs.zoo_path('balance_steer')
 
 
-STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx')   # CMA, in minutes
+# CMA, in minutes; endo_lift_recover is NEAT, about 4 min.
+STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx', 'endo_lift_recover')
 
 
 @pytest.mark.slow

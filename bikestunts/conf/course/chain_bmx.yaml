@@ -8,7 +8,7 @@ terrain:
   kind: course
   obstacle_x: 10.0        # the bunny hop's obstacle
   obstacle_height: 0.3
-  curb_x: 38.0           # the curb lift's curb
+  curb_x: 42.0           # the curb lift's curb
   curb_height: 0.12
   stairs_x: 80.0
   step_count: 0          # no stairs
@@ -23,7 +23,7 @@ events:
   - {x: 21.0, stunt: endo_lift}
   - {x: 30.0, speed: 3.0}            # the curb lift's
   - {x: 31.0, stunt: curb_bmx}       # armed; it lifts 1.2 m before the curb
-stills: [8.0, 9.45, 25.2, 37.0, 38.4, 55.0]   # the approach, over the obstacle, the endo, the front then the rear wheel onto the curb, riding on
+stills: [8.0, 9.45, 25.2, 41.0, 42.4, 58.0]   # the approach, over the obstacle, the endo, the front then the rear wheel onto the curb, riding on
 lookahead_m: 5.0
 steer_gain: 0.25
 time_limit_s: 50.0

@@ -33,9 +33,11 @@ STEP_BUDGET = 0.1     # s of wall time stepping between two frames at most
 KEY_LEFT, KEY_RIGHT, KEY_DOWN, KEY_UP = 263, 262, 264, 265
 KEY_BACKSPACE, KEY_SPACE = 259, 32
 # Each key's stunt: the first of its zoo entries this cycle has (the curb
-# lift is `curb` on the road bike, `curb_bmx` on the BMX).
+# lift is `curb` on the road bike, `curb_bmx` on the BMX; the endo lift
+# with its learned recovery where there is one).
 STUNT_KEYS = {ord('C'): ('curb', 'curb_bmx'), ord('H'): ('bunny_hop',),
-              ord('E'): ('endo_lift',), ord('L'): ('wheelie',),
+              ord('E'): ('endo_lift_recover', 'endo_lift'),
+              ord('L'): ('wheelie',),
               ord('N'): ('pivot',)}
 KEY_GUST = ord('B')
 
