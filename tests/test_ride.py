@@ -331,3 +331,31 @@ def test_bad_ride_options_exit_2_before_any_window(args, message):
                         env=dict(os.environ, DISPLAY=''))
   assert proc.returncode == 2 and message in proc.stderr, proc.stderr
   assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def _chain(ride, names, seed):
+  """Each stunt in turn on flat ground: its speed set 3 s ahead, started
+  as soon as its start conditions hold, ridden to its end; then 2 s on."""
+  ride.reset(seed)
+  for name in names:
+    ride.set_speed(sum(ride.stunts[name].speeds) / 2)
+    ride_for(ride, 3.0)
+    for _ in range(1000):
+      if ride.fallen or ride.start_stunt(name)[0]:
+        break
+      ride.step()
+    while ride.stunt is not None and not ride.fallen:
+      ride.step()
+  ride_for(ride, 2.0)
+  return ride.performed == list(names) and not ride.fallen
+
+
+@pytest.mark.slow
+def test_the_learned_recovery_lets_the_endo_lift_chain_both_ways(bmx):
+  # Measured, 20 seeds each: endo lift (with its learned recovery) -> bunny
+  # hop -> endo lift 20 of 20; with the endo lift's own last phase (the road
+  # bike's balance_steer) 0 of 20: it falls pedalling up to the hop's speed.
+  names = ['endo_lift_recover', 'bunny_hop', 'endo_lift_recover']
+  assert sum(_chain(bmx, names, seed) for seed in range(8)) >= 7
+  assert sum(_chain(bmx, ['endo_lift', 'bunny_hop'], seed)
+             for seed in range(3)) == 0
