@@ -1,11 +1,12 @@
 # @package _global_
 # Riding a unicycle (balance-driven): pedalling for fore-aft balance,
 # twisting the upper body (χ) to steer and keep lateral balance.
-# `bikestunts-train task=unicycle` (NEAT, 20 generations,
-# conf/task_algo/unicycle_neat.yaml) is zoo:unicycle: 77% of 100 fresh
-# episodes (seeds 0 and 1) up 10 s within 0.3 m/s of the desired speed;
-# each fall looked at (5 in 20 episodes) came with the torso twist at its
-# 0.7 rad bound (docs/stunts.md).
+# zoo:unicycle is two-step learning: `bikestunts-train task=unicycle
+# algo.freeze=zoo:unicycle_step1` (NEAT, 20 generations,
+# conf/task_algo/unicycle_neat.yaml, on the frozen network of
+# conf/task/unicycle_step1.yaml): 91% of 100 fresh episodes (seeds 0 and
+# 1) up 10 s within 0.3 m/s of the desired speed. In one step (no freeze)
+# the same 20 generations give 32% (docs/stunts.md).
 defaults:
   - /task_base
   - override /bike: unicycle

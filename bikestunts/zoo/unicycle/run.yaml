@@ -1,3 +1,9 @@
+seed: 0
+resume: false
+time_limit_s: null
+validation:
+  candidates: 2
+  episodes: 6
 bike:
   name: unicycle
   wheelbase: 0.0
@@ -139,10 +145,10 @@ algo:
   survival_threshold: 0.2
   structural_mutation: true
   patience: null
-  freeze: null
+  freeze: zoo:unicycle_step1
 evaluator:
   _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
-  workers: 1
+  workers: null
   failed_value: 0.0
   start_method: spawn
   chunks_per_worker: 4
@@ -155,8 +161,3 @@ sim:
   tolerance: 1.0e-08
   noslip_iterations: 0
   impratio: 1.0
-seed: 0
-resume: false
-validation:
-  candidates: 2
-  episodes: 6
