@@ -144,7 +144,9 @@ def test_three_different_stunts_chain_in_at_least_half_of_20_seeds():
   # course=chain_bmx: ride, bunny hop over an obstacle, ride, endo lift,
   # ride, curb lift, ride to the goal (issue 14's chain target: 50% of 20
   # seeds). Measured: 15 of 20 reach the goal with all three performed.
-  assert _chained('chain_bmx', ['bunny_hop', 'endo_lift', 'curb_bmx']) >= 10
+  done, results = _chained('chain_bmx', ['bunny_hop', 'endo_lift',
+                                         'curb_bmx'])
+  assert done >= 10, results
 
 
 @pytest.mark.slow
@@ -152,18 +154,20 @@ def test_the_learned_recovery_after_the_endo_lift_helps_the_chain():
   # The same course with the endo lift's learned recovery controller
   # (zoo:endo_lift_recover) in place of its last phase. Measured: 19 of 20
   # (53 of 60; without it, 41 of 60).
-  assert _chained('chain_bmx_recover',
-                  ['bunny_hop', 'endo_lift_recover', 'curb_bmx']) >= 17
+  done, results = _chained('chain_bmx_recover',
+                           ['bunny_hop', 'endo_lift_recover', 'curb_bmx'])
+  assert done >= 17, results
 
 
 def _chained(name, stunts):
-  """Seeds of 0-19 that reach the goal with all `stunts` performed."""
+  """(seeds of 0-19 that reach the goal with all `stunts` performed, each
+  seed's stunts and end position for the failure message)."""
   runner = course_lib.Runner(course_lib.load(name))
   results = [runner.run(seed) for seed in range(20)]
   done = [r for r in results if r['reached_goal'] and not r['falls']
           and r['performed'] == stunts]
-  print([(r['seed'], r['performed'], r['position']) for r in results])
-  return len(done)
+  return len(done), [(r['seed'], r['performed'], r['position'])
+                     for r in results]
 
 
 @pytest.mark.parametrize('layout, message', [
