@@ -227,7 +227,8 @@ class BikePhysics(mjcf.Physics):
 
   def yaw_rate(self) -> float:
     """γ̇: angular velocity about world z, rad/s."""
-    return float(self.frame_angular_velocity()[2])
+    # A float read (no copy): the outcomes read it every control step.
+    return float(self.raw_data.cvel[self._ix['frame'], 2])
 
   # ---- joints --------------------------------------------------------------
   def steer_angle(self) -> float:
