@@ -184,6 +184,12 @@ def test_the_curb_key_starts_the_curb_lift_of_this_cycle():
   assert ride.stunt == 'curb_bmx' and ride.message == 'curb_bmx: armed'
 
 
+def test_the_endo_key_takes_the_endo_lift_with_its_learned_recovery(bmx):
+  from bikestunts.framework.ride import viewer  # pylint: disable=import-outside-toplevel
+  assert 'endo_lift_recover' in bmx.stunts and 'endo_lift' in bmx.stunts
+  assert viewer.Session(bmx).apply(ord('E')) == 'endo_lift_recover'
+
+
 # ---- the window ---------------------------------------------------------------
 
 def _xdotool(display, *args):
