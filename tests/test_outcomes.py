@@ -30,7 +30,7 @@ def _build(task):
 
 @pytest.fixture(scope='module', params=['curb', 'endo_lift', 'pivot',
                                         'bunny_hop', 'stairs',
-                                        'endo_lift_recover'])
+                                        'endo_lift_recover', 'endo_balance'])
 def stunt(request):
   task, physics = _build(request.param)
   task.initialize_episode(physics)
@@ -220,6 +220,8 @@ GOOD = {
     'bunny_hop': dict(obstacle_passed=1.0, obstacle_touched=0.0,
                       after_landing_s=2.0, both_up_s=0.1),
     'stairs': dict(steps_descended=5.0, after_stairs_s=2.0),
+    'endo_balance': dict(max_rear_height_m=0.2, phases_completed=2.0,
+                         max_front_height_m=0.05, rear_up_s=5.5),
 }
 BAD = {   # each alone fails the rule
     'curb': [dict(curb_climbed=0.0), dict(after_climb_s=2.99)],
@@ -233,6 +235,7 @@ BAD = {   # each alone fails the rule
     'bunny_hop': [dict(obstacle_passed=0.0), dict(obstacle_touched=1.0),
                   dict(after_landing_s=1.99), dict(both_up_s=0.0)],
     'stairs': [dict(steps_descended=4.0), dict(after_stairs_s=1.99)],
+    'endo_balance': [dict(rear_up_s=5.49), dict(max_front_height_m=0.051)],
 }
 
 
