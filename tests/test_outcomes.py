@@ -56,7 +56,8 @@ def run(task, samples, fall_at=None):
   out = task.outcomes
   out.values = {n: 0.0 for n in out.names}
   out._yaw, out._unwrapped, out._xy0 = samples[0].yaw, 0.0, samples[0].xy
-  out._runs = {'front': 0, 'rear': 0, 'both': 0}
+  out._runs = {'front': 0, 'rear': 0, 'both': 0, 'lifted': 0}
+  out._hops, out._rear_down = 0, True
   out._turn0 = out._landed_at = out._climbed_at = out._descended_at = None
   out._was_up = False
   for k, s in enumerate(samples[1:], start=1):
@@ -96,6 +97,23 @@ def test_wheelie_run_needs_the_rear_tire_on_the_ground(stunt):
           + [sample(hf=0.1, hr=0.05)] * 5 + [sample(hf=0.1)] * 40)
   assert v['front_up_s'] == pytest.approx(0.40)   # the longer run counts
   assert v['both_up_s'] == pytest.approx(0.05)
+
+
+def test_back_hops_keep_the_front_lifted_and_are_counted(stunt):
+  """A back hop: the front up 1 s, the rear tire leaving the ground three
+  times in it (each 5 steps, 4 cm up); a rear tire above 2 cm but still in
+  contact, or rising without having touched down, is no new hop."""
+  _, task = stunt
+  hop = [sample(hf=0.3, hr=0.04)] * 5
+  down = [sample(hf=0.3)] * 10
+  traj = [sample()] + down + hop + down + hop + [sample(hf=0.3, hr=0.03)] + hop
+  traj += down + [sample(hf=0.3, hr=0.03, cr=True)] * 3 + hop + down
+  traj += [sample()] * 5 + down + hop    # a second lift, one hop
+  v = run(task, traj)
+  assert v['rear_hops'] == 3.0
+  assert v['front_lifted_s'] == pytest.approx(0.64)
+  assert v['front_up_s'] == pytest.approx(0.13)   # the hops break that one
+  assert v['both_up_s'] == pytest.approx(0.11)
 
 
 def test_heading_change_unwraps_through_pi(stunt):

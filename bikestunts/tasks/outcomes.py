@@ -11,6 +11,8 @@ tire (`BikePhysics.tire_height`); a tire is *up* at 2 cm or more.
 | upright_s | time before a fall (the whole episode if none), s |
 | front_up_s, rear_up_s | longest continuous time with that tire up and the other tire on the ground, s |
 | both_up_s | longest continuous time with both tires up and off the ground, s |
+| front_lifted_s | longest continuous time with the front tire up, whatever the rear tire does (a back hop's hops do not break it), s |
+| rear_hops | most take-offs of the rear tire (from the ground to up, out of contact) within one front_lifted run: a back hop's hops |
 | max_front_height_m, max_rear_height_m | highest tire height, m |
 | max_clearance_m | highest min(front, rear) height with both tires up, m |
 | heading_change_deg | largest |yaw change| from the start, deg |
@@ -47,6 +49,7 @@ SETTLED_ROLL = 0.1       # rad: settled (`settled_s`) at most this lean
 SETTLED_YAW_RATE = 0.3   # rad/s: and at most this turning rate
 
 COMMON = ('upright_s', 'front_up_s', 'rear_up_s', 'both_up_s',
+          'front_lifted_s', 'rear_hops',
           'max_front_height_m', 'max_rear_height_m', 'max_clearance_m',
           'heading_change_deg', 'rear_up_turn_deg', 'distance_m',
           'after_landing_s', 'settled_s', 'phases_completed')
@@ -131,7 +134,8 @@ class Outcomes:
     self._yaw = first.yaw
     self._unwrapped = 0.0
     self._xy0 = first.xy
-    self._runs = {'front': 0, 'rear': 0, 'both': 0}
+    self._runs = {'front': 0, 'rear': 0, 'both': 0, 'lifted': 0}
+    self._hops, self._rear_down = 0, True
     self._turn0 = None
     self._was_up = False
     self._landed_at = None
@@ -205,6 +209,9 @@ class Outcomes:
       self._run('front', front_up and m.contact['rear_wheel'], 'front_up_s')
       self._run('rear', rear_up and m.contact['front_wheel'], 'rear_up_s')
       self._run('both', both, 'both_up_s')
+      self._run('lifted', front_up, 'front_lifted_s')
+      self._count_hops(front_up, rear_up and not m.contact['rear_wheel'],
+                       m.contact['rear_wheel'])
       if self._runs['rear'] == 1:
         self._turn0 = self._unwrapped
       if self._runs['rear']:
@@ -227,6 +234,19 @@ class Outcomes:
     self.values[name] = max(self.values[name], length)
     if length >= LANDING_MIN - 1e-9:
       self._was_up = True
+
+  def _count_hops(self, front_up: bool, rear_off: bool,
+                  rear_contact: bool) -> None:
+    """Counts the rear tire's take-offs within the front tire's run up."""
+    if not front_up:
+      self._hops = 0
+    elif rear_off and self._rear_down:
+      self._hops += 1
+      self.values['rear_hops'] = max(self.values['rear_hops'], self._hops)
+    if rear_off:
+      self._rear_down = False
+    elif rear_contact:
+      self._rear_down = True
 
   def _features(self, m: 'Sample', time: float, upright: bool) -> None:
     v = self.values
