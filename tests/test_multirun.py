@@ -76,6 +76,25 @@ def test_fixed_vs_evolving_sweeps_three_algos_by_three_seeds():
   assert params == {'algo': 'neat,neat_fixed,cma', 'seed': '0,1,2'}
 
 
+def test_fig12_endo_is_the_study_of_docs_learning():
+  """experiment=fig12_endo: 3 algos x 5 seeds, 90 x 20 on endo_balance,
+  every generation run, two serial runs at a time (joblib)."""
+  out = {}
+  for what in ('hydra', 'job'):
+    out[what] = yaml.safe_load(subprocess.run(
+        [os.path.join(BIN, 'bikestunts-train'), 'experiment=fig12_endo',
+         '--cfg', what], capture_output=True, text=True, check=True).stdout)
+  hydra = out['hydra']['hydra']
+  assert hydra['sweeper']['params'] == {'algo': 'neat,neat_fixed,cma',
+                                        'seed': '0,1,2,3,4'}
+  assert hydra['launcher']['n_jobs'] == 2
+  job = out['job']
+  assert job['task']['name'] == 'endo_balance'
+  assert (job['algo']['pop_size'], job['algo']['generations'],
+          job['algo']['patience']) == (90, 20, None)
+  assert job['evaluator']['_target_'].endswith('SerialEvaluator')
+
+
 def test_ppo_vs_search_gives_every_run_the_same_wall_clock_budget():
   proc = subprocess.run(
       [os.path.join(BIN, 'bikestunts-train'), 'experiment=ppo_vs_search',
