@@ -1,6 +1,10 @@
 # @package _global_
-# Back hop (balance-driven): balance on the rear wheel with small hops,
-# moving the pelvis.
+# Back hop (balance-driven, §6): from a pose with the centre of mass behind
+# the rear tire's contact and the front wheel up, the standing rider
+# balances on the rear wheel by small hops, moving the pelvis (Table 3).
+# The rear wheel is held still (wheel-speed target 0, a rear brake). The
+# phase, and the episode, end when the front tire comes down.
+#   bikestunts-train task=back_hop
 defaults:
   - /task_base
   - override /bike: bmx
@@ -18,8 +22,16 @@ task:
   actions: [pelvis_forward_rate, pelvis_left_rate, pelvis_up_rate]
   reward:
     - {term: upright}
-    - {term: inverse, state: pitch_error, weight: 0.05, eps: 0.1}
-  initial: {speed: 0.5, speed_noise: 0.1, roll_noise: 0.02, roll_rate_noise: 0.2}
+    - {term: inverse, state: pitch_error, weight: 0.5, eps: 0.1}
+  # At rest, pitched 0.6 rad: the centre of mass 0.05 m behind the rear
+  # contact (it is above it at 0.52 rad with the rider standing).
+  initial: {speed: 0.0, pitch: 0.6, pitch_noise: 0.03, roll_noise: 0.02, roll_rate_noise: 0.2}
   commands:
-    pitch: {kind: constant, value: 0.4}
+    pitch: {kind: constant, value: 0.52}
   rider: {seated: false, wheel_speed: 0.0}
+  phases:
+    - name: hop
+      end: {signal: front_tire_height, below: 0.02, time: 10.5}
+  horizon: 1100
+  success:               # front wheel up 10 s with 3 hops or more, no fall
+    at_least: {front_lifted_s: 10.0, rear_hops: 3}
