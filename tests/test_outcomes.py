@@ -30,7 +30,8 @@ def _build(task):
 
 @pytest.fixture(scope='module', params=['curb', 'endo_lift', 'pivot',
                                         'bunny_hop', 'stairs',
-                                        'endo_lift_recover', 'endo_balance'])
+                                        'endo_lift_recover', 'endo_balance',
+                                        'back_hop'])
 def stunt(request):
   task, physics = _build(request.param)
   task.initialize_episode(physics)
@@ -240,6 +241,7 @@ GOOD = {
     'stairs': dict(steps_descended=5.0, after_stairs_s=2.0),
     'endo_balance': dict(max_rear_height_m=0.2, phases_completed=2.0,
                          max_front_height_m=0.05, rear_up_s=5.5),
+    'back_hop': dict(front_lifted_s=10.0, rear_hops=3.0),
 }
 BAD = {   # each alone fails the rule
     'curb': [dict(curb_climbed=0.0), dict(after_climb_s=2.99)],
@@ -254,6 +256,7 @@ BAD = {   # each alone fails the rule
                   dict(after_landing_s=1.99), dict(both_up_s=0.0)],
     'stairs': [dict(steps_descended=4.0), dict(after_stairs_s=1.99)],
     'endo_balance': [dict(rear_up_s=5.49), dict(max_front_height_m=0.051)],
+    'back_hop': [dict(front_lifted_s=9.99), dict(rear_hops=2.0)],
 }
 
 
@@ -267,9 +270,10 @@ def test_stunt_success_rules(stunt):
   name, task = stunt
   _set(task, GOOD[name])
   assert task.succeeded(), name
-  # A fall after the stunt does not undo it; a diverged simulation does.
+  # A fall after the stunt does not undo it (the back hop asks for no
+  # fall at all); a diverged simulation does.
   _set(task, GOOD[name], fallen=True)
-  assert task.succeeded()
+  assert task.succeeded() == (name != 'back_hop')
   task.diverged = True
   assert not task.succeeded()
   for bad in BAD[name]:
