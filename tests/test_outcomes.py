@@ -31,7 +31,7 @@ def _build(task):
 @pytest.fixture(scope='module', params=['curb', 'endo_lift', 'pivot',
                                         'bunny_hop', 'stairs',
                                         'endo_lift_recover', 'endo_balance',
-                                        'back_hop'])
+                                        'endo', 'back_hop'])
 def stunt(request):
   task, physics = _build(request.param)
   task.initialize_episode(physics)
@@ -243,6 +243,7 @@ GOOD = {
                          max_front_height_m=0.05, rear_up_s=5.5),
     'back_hop': dict(front_lifted_s=10.0, rear_hops=3.0),
 }
+GOOD['endo'] = GOOD['endo_balance']   # the same rule after a higher lift
 BAD = {   # each alone fails the rule
     'curb': [dict(curb_climbed=0.0), dict(after_climb_s=2.99)],
     'endo_lift': [dict(max_rear_height_m=0.199), dict(phases_completed=1.0),
@@ -258,6 +259,7 @@ BAD = {   # each alone fails the rule
     'endo_balance': [dict(rear_up_s=5.49), dict(max_front_height_m=0.051)],
     'back_hop': [dict(front_lifted_s=9.99), dict(rear_hops=2.0)],
 }
+BAD['endo'] = BAD['endo_balance']
 
 
 def _set(task, values, fallen=False):

@@ -16,6 +16,7 @@ from bikestunts.framework.search import evaluators
 # and the share of them that must succeed.
 CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
           'curb_bmx': (4, 1.0), 'endo_lift_recover': (4, 1.0),
+          'endo_lift_high': (4, 1.0),
           'pivot_balance': (4, 0.75), 'bunny_hop': (6, 0.5),
           'balance_steer_bumpy': (4, 0.75), 'stairs': (4, 1.0),
           'high_wheeler': (4, 1.0), 'unicycle': (8, 0.75),
@@ -64,7 +65,8 @@ def test_eval_scores_a_zoo_policy_by_name(capsys):
 
 
 # CMA, in minutes; endo_lift_recover is NEAT, about 4 min.
-STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx', 'endo_lift_recover')
+STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx', 'endo_lift_recover',
+          'endo_lift_high')
 
 
 @pytest.mark.slow
