@@ -117,6 +117,18 @@ def test_back_hops_keep_the_front_lifted_and_are_counted(stunt):
   assert v['both_up_s'] == pytest.approx(0.11)
 
 
+def test_a_short_lift_then_a_short_hop_is_no_landing(stunt):
+  """The front up 0.06 s, then both up 0.06 s: the front is lifted 0.12 s,
+  but no tire-up run reached 0.1 s, so coming down is no landing (the
+  bunny hop's after_landing_s must not count from it)."""
+  _, task = stunt
+  traj = ([sample()] + [sample(hf=0.1)] * 6 + [sample(hf=0.1, hr=0.05)] * 6
+          + [sample()] * 20)
+  v = run(task, traj)
+  assert v['front_lifted_s'] == pytest.approx(0.12)
+  assert v['after_landing_s'] == 0.0
+
+
 def test_heading_change_unwraps_through_pi(stunt):
   """A pivot from yaw 170 deg turning left by 200 deg (through ±180) with
   the rear up: heading change 200 deg, all of it within the rear-up run."""

@@ -209,7 +209,9 @@ class Outcomes:
       self._run('front', front_up and m.contact['rear_wheel'], 'front_up_s')
       self._run('rear', rear_up and m.contact['front_wheel'], 'rear_up_s')
       self._run('both', both, 'both_up_s')
-      self._run('lifted', front_up, 'front_lifted_s')
+      # Not a tire-up run of `_run`: it must not change what a landing is.
+      lifted = self._runs['lifted'] = self._runs['lifted'] + 1 if front_up else 0
+      v['front_lifted_s'] = max(v['front_lifted_s'], lifted * self.dt)
       self._count_hops(front_up, rear_up and not m.contact['rear_wheel'],
                        m.contact['rear_wheel'])
       if self._runs['rear'] == 1:
