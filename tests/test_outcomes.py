@@ -55,12 +55,7 @@ def run(task, samples, fall_at=None):
   """Feeds `samples` (one per step from t = DT) into a fresh accumulator;
   returns the outcomes."""
   out = task.outcomes
-  out.values = {n: 0.0 for n in out.names}
-  out._yaw, out._unwrapped, out._xy0 = samples[0].yaw, 0.0, samples[0].xy
-  out._runs = {'front': 0, 'rear': 0, 'both': 0, 'lifted': 0}
-  out._hops, out._rear_down = 0, True
-  out._turn0 = out._landed_at = out._climbed_at = out._descended_at = None
-  out._was_up = False
+  out.start(samples[0])
   for k, s in enumerate(samples[1:], start=1):
     out.add(s, k * DT, upright=fall_at is None or k < fall_at)
     if fall_at is not None and k >= fall_at:
@@ -284,10 +279,11 @@ def test_stunt_success_rules(stunt):
   name, task = stunt
   _set(task, GOOD[name])
   assert task.succeeded(), name
-  # A fall after the stunt does not undo it (the back hop asks for no
-  # fall at all); a diverged simulation does.
+  # A fall after the stunt does not undo it where the rule counts upright
+  # steps (the back hop's asks for no fall at all); a diverged simulation
+  # always does.
   _set(task, GOOD[name], fallen=True)
-  assert task.succeeded() == (name != 'back_hop')
+  assert task.succeeded() == (task.spec.success.upright_steps is not None)
   task.diverged = True
   assert not task.succeeded()
   for bad in BAD[name]:

@@ -129,8 +129,11 @@ class Outcomes:
   # ---- episode -------------------------------------------------------------
   def reset(self, physics) -> None:
     """Starts a new episode from the current state."""
+    self.start(self.measure(physics))
+
+  def start(self, first: 'Sample') -> None:
+    """Starts a new episode whose first step measured `first`."""
     self.values: Dict[str, float] = {n: 0.0 for n in self.names}
-    first = self.measure(physics)
     self._yaw = first.yaw
     self._unwrapped = 0.0
     self._xy0 = first.xy
@@ -209,9 +212,7 @@ class Outcomes:
       self._run('front', front_up and m.contact['rear_wheel'], 'front_up_s')
       self._run('rear', rear_up and m.contact['front_wheel'], 'rear_up_s')
       self._run('both', both, 'both_up_s')
-      # Not a tire-up run of `_run`: it must not change what a landing is.
-      lifted = self._runs['lifted'] = self._runs['lifted'] + 1 if front_up else 0
-      v['front_lifted_s'] = max(v['front_lifted_s'], lifted * self.dt)
+      self._run('lifted', front_up, 'front_lifted_s', landing=False)
       self._count_hops(front_up, rear_up and not m.contact['rear_wheel'],
                        m.contact['rear_wheel'])
       if self._runs['rear'] == 1:
@@ -230,11 +231,13 @@ class Outcomes:
     v['settled_s'] = v['settled_s'] + self.dt if settled else 0.0
     self._features(m, time, upright)
 
-  def _run(self, key: str, on: bool, name: str) -> None:
+  def _run(self, key: str, on: bool, name: str, landing: bool = True) -> None:
+    """Extends or ends run `key`; a run of `landing` kind that lasts
+    LANDING_MIN makes the next all-down step a landing."""
     self._runs[key] = self._runs[key] + 1 if on else 0
     length = self._runs[key] * self.dt
     self.values[name] = max(self.values[name], length)
-    if length >= LANDING_MIN - 1e-9:
+    if landing and length >= LANDING_MIN - 1e-9:
       self._was_up = True
 
   def _count_hops(self, front_up: bool, rear_off: bool,
