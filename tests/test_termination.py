@@ -203,6 +203,29 @@ def test_each_watched_mujoco_warning_is_a_divergence(balance, warning):
   assert not task.diverged and task.get_termination(physics) is None
 
 
+def test_advance_raises_on_a_warning_raised_since_the_last_step(balance):
+  """RiderControl.advance checks the warning counters against the last
+  step's (not a copy made each call): a warning raised since then is an
+  invalid state, one counted before the last reset is not, and after the
+  counters fall back to 0 (a physics reset) the next warning still counts."""
+  from dm_control.rl import control  # pylint: disable=g-import-not-at-top
+  task, physics = _task(balance)
+  warning = physics.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL]
+  task.control.advance()
+  warning.number = 1
+  with pytest.raises(control.PhysicsError, match='mjWARN_CONTACTFULL'):
+    task.control.advance()
+  task.control.advance()  # already reported: not new
+  warning.number = 2
+  task.control.reset()  # a hand-made state: what came before does not count
+  task.control.advance()
+  warning.number = 0  # the counters are reset, then one warning is raised
+  task.control.advance()
+  warning.number = 1
+  with pytest.raises(control.PhysicsError, match='mjWARN_CONTACTFULL'):
+    task.control.advance()
+
+
 class _Scripted:
   """Steers straight; at control step `at` calls `event(physics)`."""
 

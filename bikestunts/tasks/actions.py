@@ -40,11 +40,10 @@ class Targets:
   wheel_speed_min: float = WHEEL_SPEED_LIMIT[0]
 
   def command(self) -> rider_control.Command:
+    # Positional, in Command's field order: keywords cost ~0.4 µs a step.
     return rider_control.Command(
-        handlebar=self.handlebar, wheel_speed=self.wheel_speed,
-        front_brake=self.front_brake, rear_brake=self.rear_brake,
-        pelvis=tuple(self.pelvis.tolist()), torso=tuple(self.torso.tolist()),
-        seated=self.seated)
+        self.handlebar, self.wheel_speed, self.front_brake, self.rear_brake,
+        tuple(self.pelvis.tolist()), tuple(self.torso.tolist()), self.seated)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -73,14 +72,15 @@ class Action:
 
 
 def _steer_rate(t: Targets, v: float, dt: float) -> None:
-  # min/max, not np.clip: a scalar np.clip costs ~4 µs (NaN passes either way).
+  # min/max, not np.clip (here and below): a scalar np.clip costs ~4 µs,
+  # and NaN passes either way.
   t.handlebar = float(min(max(t.handlebar + v * dt, -HANDLEBAR_LIMIT),
                           HANDLEBAR_LIMIT))
 
 
 def _accelerate(t: Targets, v: float, dt: float) -> None:
-  t.wheel_speed = float(np.clip((t.wheel_speed or 0.0) + v * dt,
-                                t.wheel_speed_min, WHEEL_SPEED_LIMIT[1]))
+  t.wheel_speed = float(min(max((t.wheel_speed or 0.0) + v * dt,
+                                t.wheel_speed_min), WHEEL_SPEED_LIMIT[1]))
 
 
 def _front_brake(t: Targets, v: float, dt: float) -> None:
@@ -91,12 +91,13 @@ def _front_brake(t: Targets, v: float, dt: float) -> None:
 # Per-axis actions: module-level functions bound to their axis with
 # functools.partial (called, not built, at every step).
 def _pelvis_rate(t: Targets, v: float, dt: float, *, axis: int) -> None:
-  t.pelvis[axis] = np.clip(t.pelvis[axis] + v * dt, -PELVIS_LIMIT,
-                           PELVIS_LIMIT)
+  t.pelvis[axis] = min(max(float(t.pelvis[axis]) + v * dt, -PELVIS_LIMIT),
+                       PELVIS_LIMIT)
 
 
 def _torso_rate(t: Targets, v: float, dt: float, *, axis: int) -> None:
-  t.torso[axis] = np.clip(t.torso[axis] + v * dt, -TORSO_LIMIT, TORSO_LIMIT)
+  t.torso[axis] = min(max(float(t.torso[axis]) + v * dt, -TORSO_LIMIT),
+                      TORSO_LIMIT)
 
 
 def _pelvis_target(t: Targets, v: float, dt: float, *, axis: int) -> None:

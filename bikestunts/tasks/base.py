@@ -293,7 +293,7 @@ class BikeTask(base.Task):
     # '<phase>/<label>'); _phase_terms[i] is (indices into _terms, terms) of
     # phase i (one entry, the task's terms, without phases).
     self._terms = rewards_lib.parse(spec.reward, spec.name)
-    shared = (list(range(len(self._terms))), list(self._terms))
+    shared = (list(range(len(self._terms))), [t.fn for t in self._terms])
     self._phase_terms = [shared] if not self._phases else []
     for p in self._phases:
       if p.reward is None:
@@ -303,7 +303,8 @@ class BikeTask(base.Task):
              rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')]
       start = len(self._terms)
       self._terms += own
-      self._phase_terms.append((list(range(start, len(self._terms))), own))
+      self._phase_terms.append((list(range(start, len(self._terms))),
+                                [t.fn for t in own]))
     self._final = list(spec.final_reward)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += phases_lib.states_of(self._phases)
@@ -314,6 +315,8 @@ class BikeTask(base.Task):
         + [f'{c}_error' for c in spec.success.tracking]))
     tracked += self._abs_states
     self._needed = states_lib.lookup(list(dict.fromkeys(tracked)))
+    self._measures = [(s.name, s.fn) for s in self._needed]
+    self._tracked_commands = tuple(spec.success.tracking)
     # Zeros until the first episode measures them (dm_control infers the
     # observation spec from an observation taken before any reset).
     self._values: Dict[str, float] = {s.name: 0.0 for s in self._needed}
@@ -470,6 +473,14 @@ class BikeTask(base.Task):
     tire = np.zeros(physics.model.ngeom, bool)
     tire[tires] = True
     self._tire_geom = tuple(tire.tolist())
+    # Read every control step: the MjData views (its buffers never move) and
+    # each searched action's (apply, low, high - low).
+    data = physics.raw_data
+    self._invalid_args = (data.qpos, data.qvel, physics.warning_counts)
+    self._action_maps = [
+        (a.apply, a.low, (a.high if a.high is not None
+                          else physics.brake_limit('front')) - a.low)
+        for a in self._actions]
 
   def _update_commands(self) -> None:
     """Each command's value now: that of its last segment started by now
@@ -485,7 +496,8 @@ class BikeTask(base.Task):
 
   def _measure(self, physics) -> Dict[str, float]:
     self.context.step_cache.clear()  # a new step: nothing measured yet
-    return {s.name: s.fn(physics, self.context) for s in self._needed}
+    ctx = self.context
+    return {name: fn(physics, ctx) for name, fn in self._measures}
 
   def action_spec(self, physics) -> specs.BoundedArray:
     del physics
@@ -502,17 +514,23 @@ class BikeTask(base.Task):
     """
     action = np.asarray(action, float).tolist()  # Python floats: faster
     self.step_phase = self.phase  # the phase this step runs in
-    if not self._phases:
-      pairs = zip(self._actions, action)
-    else:
-      k = self.phase
-      pairs = list(zip(self._actions, action)) if self._phases[k].search else []
-      for frozen in self._phase_frozen[k]:
-        out = np.asarray(frozen.act(self.policy_time, self._values)).tolist()
-        pairs += [(self._by_name[n], v) for n, v in zip(frozen.actions, out)]
-      pairs += self._phase_hold[k]
-      self.applied[:] = np.nan
     dt = self.spec.control_dt
+    if not self._phases:  # the task's actions, in `applied`'s order
+      targets, applied = self.targets, self.applied
+      for k, ((apply, low, span), value) in enumerate(
+          zip(self._action_maps, action)):
+        value = min(max(value, -1.0), 1.0)
+        applied[k] = value
+        apply(targets, low + (value + 1.0) * 0.5 * span, dt)
+      self.control.apply(targets.command())
+      return
+    k = self.phase
+    pairs = list(zip(self._actions, action)) if self._phases[k].search else []
+    for frozen in self._phase_frozen[k]:
+      out = np.asarray(frozen.act(self.policy_time, self._values)).tolist()
+      pairs += [(self._by_name[n], v) for n, v in zip(frozen.actions, out)]
+    pairs += self._phase_hold[k]
+    self.applied[:] = np.nan
     for a, value in pairs:
       value = min(max(value, -1.0), 1.0)
       self.applied[self._slot[a.name]] = value
@@ -531,15 +549,16 @@ class BikeTask(base.Task):
     self.steps += 1
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
-    data = physics.raw_data  # mujoco.MjData: no dm_control wrapper per field
-    if _invalid(data.qpos, data.qvel, physics.warning_counts):
+    if _invalid(*self._invalid_args):
       self.diverged = True
       return
-    self._values = self._measure(physics)
+    values = self._values = self._measure(physics)
+    sums = self._abs_sums
     for name in self._abs_states:
-      self._abs_sums[name] += abs(self._values[name])
-    for name in self.spec.success.tracking:
+      sums[name] += abs(values[name])
+    for name in self._tracked_commands:
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
+    data = physics.raw_data  # mujoco.MjData: no dm_control wrapper per field
     contacts = data.contact.geom[:data.ncon].tolist() if data.ncon else []
     self.fallen = self._has_fallen(physics, contacts)
     if self._measuring_outcomes:

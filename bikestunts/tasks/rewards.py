@@ -110,12 +110,13 @@ class Term:
   states: Sequence[str]
 
   def __call__(self, values: Values, dt: float) -> float:
-    return self._fn(values, dt)
+    return self.fn(values, dt)
 
   @functools.cached_property
-  def _fn(self) -> Callable[[Values, float], float]:
-    """The registered function with the parameters bound, made once (it
-    runs every control step)."""
+  def fn(self) -> Callable[[Values, float], float]:
+    """The registered function with the parameters bound, made once: the
+    task's reward calls it every control step (without `__call__`'s extra
+    call)."""
     return functools.partial(REGISTRY[self.name], **self.params)
 
 

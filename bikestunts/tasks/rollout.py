@@ -81,14 +81,15 @@ def run_episode(task: task_lib.BikeTask, physics: physics_lib.BikePhysics,
   # raw pointers (same trajectory, without dm_control's per-call overhead).
   assert task.control.substeps == substeps(physics, task)
   total = 0.0
+  reward, termination = task.get_reward, task.get_termination  # per step
   for _ in range(task.spec.horizon):
     control_step(task, physics, policy)
     if task.diverged:
       break
     if recorder is not None:
       recorder(task, physics)
-    total += task.get_reward(physics)
-    if task.get_termination(physics) is not None:
+    total += reward(physics)
+    if termination(physics) is not None:
       break
   if task.diverged:
     total = task.spec.failed_return

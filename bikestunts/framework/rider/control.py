@@ -57,11 +57,16 @@ class Command:
 
 @numba.njit(cache=True)
 def _any_new(counts, before) -> bool:
-  """Whether any warning count grew (compiled: it runs every control step)."""
+  """Whether any warning count grew past `before` (compiled: it runs every
+  control step). A count that fell (the counters were reset) is copied into
+  `before`, so that its next warning counts as new."""
+  new = False
   for k in range(len(counts)):
     if counts[k] > before[k]:
-      return True
-  return False
+      new = True
+    elif counts[k] < before[k]:
+      before[k] = counts[k]
+  return new
 
 
 class RiderControl:
@@ -134,16 +139,18 @@ class RiderControl:
     self._m, self._d = model.ptr, physics.data.ptr
     self._plain_step = (not physics.legacy_step or model.opt.integrator
                         == mujoco.mjtIntegrator.mjINT_RK4)
-    self._warnings_before = np.zeros_like(physics._warnings)  # pylint: disable=protected-access
+    self._warnings_before = np.array(physics._warnings)  # pylint: disable=protected-access
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
 
   def reset(self) -> None:
-    """Forgets the previous targets (call after moving the state by hand)."""
+    """Forgets the previous targets and the warnings raised so far (call
+    after moving the state by hand)."""
     self._previous = None
     self._crank_ref = None
     self._brakes = None
+    self._warnings_before[:] = self.physics._warnings  # pylint: disable=protected-access
 
   def driven_wheel_speed(self) -> float:
     """Linear speed of the driven wheel (spin x radius), m/s."""
@@ -214,23 +221,25 @@ class RiderControl:
     mj_step2 finishes the step whose mj_step1 ran at the end of the previous
     call (or in `physics.forward()`: call it after changing the state by
     hand), and the closing mj_step1 leaves positions and velocities derived
-    from qpos/qvel up to date. Invalid states still raise `PhysicsError`.
+    from qpos/qvel up to date. Invalid states still raise `PhysicsError`:
+    any MuJoCo warning raised since the last call (or `reset`).
     """
     physics = self.physics
     m, d = self._m, self._d
     if self._plain_step:
       physics.step(nstep=self.substeps)  # other stepping schemes: as is
       return
-    # dm_control's check_invalid_state, without its context manager's cost:
-    # any new MuJoCo warning is an invalid state.
-    warnings, before = physics._warnings, self._warnings_before  # pylint: disable=protected-access
-    before[:] = warnings
     mujoco.mj_step2(m, d)
     if self.substeps > 1:
       mujoco.mj_step(m, d, self.substeps - 1)
     mujoco.mj_step1(m, d)
+    # dm_control's check_invalid_state, without its context manager's cost:
+    # any new MuJoCo warning is an invalid state.
+    warnings, before = physics._warnings, self._warnings_before  # pylint: disable=protected-access
     if _any_new(warnings, before):
-      self._invalid_state(warnings > before)
+      new = warnings > before
+      before[:] = warnings
+      self._invalid_state(new)
 
   def _invalid_state(self, new) -> None:
     """Raises PhysicsError for the new warnings, as dm_control does (or logs
