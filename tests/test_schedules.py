@@ -41,8 +41,32 @@ def test_piecewise_that_starts_after_the_horizon_is_its_start_value():
 
 
 def test_unknown_kind_is_refused():
-  with pytest.raises(ValueError, match="'constant' or 'piecewise'"):
-    base.Schedule(kind='ramp').sample(np.random.RandomState(0), 1.0)
+  with pytest.raises(ValueError, match="'constant', 'piecewise', 'ramp'"):
+    base.Schedule(kind='sine').sample(np.random.RandomState(0), 1.0)
+
+
+def test_ramp_rises_in_a_straight_line_after_its_start_then_holds():
+  s = base.Schedule(kind='ramp', value=0.0, high=2.0, start=0.5, ramp=1.0)
+  segments = s.sample(np.random.RandomState(0), 10.0)
+  assert segments[0] == (0.0, 0.0)
+  assert len(segments) == 1 + 20  # steps of 0.05 s
+  assert segments[1] == pytest.approx((0.55, 0.1))
+  assert segments[10] == pytest.approx((1.0, 1.0))  # halfway
+  assert segments[-1] == pytest.approx((1.5, 2.0))  # then held
+  times, values = zip(*segments)
+  assert np.all(np.diff(times) > 0) and np.all(np.diff(values) > 0)
+
+
+def test_a_ramp_without_a_duration_is_refused_at_config_time():
+  from bikestunts.framework import config as config_lib  # pylint: disable=import-outside-toplevel
+  from hydra import compose, initialize_config_module  # pylint: disable=import-outside-toplevel
+  from omegaconf import OmegaConf  # pylint: disable=import-outside-toplevel
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', overrides=['task=unicycle',
+                                      'task.commands.rear_wheel_speed.kind=ramp'])
+  with pytest.raises(config_lib.ConfigError, match='ramp=0.*seconds > 0'):
+    base.TaskSpec.from_config(OmegaConf.to_container(cfg, resolve=True)['task'])
 
 
 def test_the_task_commands_follow_the_drawn_schedule():

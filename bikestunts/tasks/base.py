@@ -78,7 +78,10 @@ class Schedule:
 
   kind 'constant' holds `value`; kind 'piecewise' holds a value drawn from
   U(low, high) for a duration drawn from U(hold[0], hold[1]), then draws
-  again; the first `start` seconds hold `value`.
+  again; kind 'ramp' goes from `value` to `high` in a straight line over
+  `ramp` seconds (in steps of `RAMP_STEP`), then holds `high` (a desired
+  speed a rider starting from rest can follow). The first `start` seconds
+  hold `value`.
   """
   kind: str = 'constant'
   value: float = 0.0
@@ -86,19 +89,31 @@ class Schedule:
   high: float = 0.0
   hold: Sequence[float] = (2.0, 4.0)
   start: float = 1.0
+  ramp: float = 0.0
+
+  RAMP_STEP = 0.05  # s
 
   def sample(self, rng: np.random.RandomState, horizon: float):
     """A list of (start time, value) segments covering the horizon."""
     if self.kind == 'constant':
       return [(0.0, self.value)]
+    if self.kind == 'ramp':
+      steps = max(1, int(round(self.ramp / self.RAMP_STEP)))
+      return [(0.0, self.value)] + [
+          (self.start + k * self.ramp / steps,
+           self.value + (self.high - self.value) * k / steps)
+          for k in range(1, steps + 1)]
     if self.kind != 'piecewise':
-      raise ValueError(f"schedule kind must be 'constant' or 'piecewise', "
+      raise ValueError(f'schedule kind must be one of {SCHEDULE_KINDS}, '
                        f'got {self.kind!r}')
     segments, t = [(0.0, self.value)], self.start
     while t < horizon:
       segments.append((t, float(rng.uniform(self.low, self.high))))
       t += float(rng.uniform(*self.hold))
     return segments
+
+
+SCHEDULE_KINDS = ('constant', 'piecewise', 'ramp')
 
 
 @dataclasses.dataclass
@@ -199,10 +214,15 @@ class TaskSpec:
                                                 f'{context}.commands.{k}')
                      for k, v in dict(spec.commands).items()}
     for k, s in spec.commands.items():  # else the episode fails (or hangs)
-      if s.kind not in ('constant', 'piecewise'):
+      if s.kind not in SCHEDULE_KINDS:
         raise config_lib.ConfigError(
             f'task.commands.{k}.kind={config_lib.show(s.kind)}: must be '
-            "'constant' or 'piecewise'")
+            f'one of {list(SCHEDULE_KINDS)}')
+      if s.kind == 'ramp' and not (isinstance(s.ramp, (int, float))
+                                   and s.ramp > 0):
+        raise config_lib.ConfigError(
+            f'task.commands.{k}.ramp={config_lib.show(s.ramp)}: a ramp '
+            'needs its duration, seconds > 0')
       if s.kind == 'piecewise' and not (
           isinstance(s.hold, (list, tuple)) and len(s.hold) == 2
           and 0 < s.hold[0] <= s.hold[1]):
