@@ -203,6 +203,28 @@ def test_each_watched_mujoco_warning_is_a_divergence(balance, warning):
   assert not task.diverged and task.get_termination(physics) is None
 
 
+@pytest.mark.parametrize('seed', [0, 1])
+def test_contact_view_lists_the_contacts_mujoco_lists(balance, seed):
+  """BikePhysics.contact_geoms reads a view of MuJoCo's contact buffer made
+  once per episode; over whole episodes, through resets and falls (a fixed
+  steer rate tips the bike over), it lists what `data.contact` lists."""
+  task, physics = _task(balance, horizon=300)
+  d = physics.data.ptr
+  counts = set()
+  for episode in range(2):
+    task._random = np.random.RandomState(seed + 10 * episode)
+    task.initialize_episode(physics)
+    for _ in range(300):
+      task.before_step(np.array([0.3]), physics)
+      task.control.advance()
+      task.after_step(physics)
+      assert physics.contact_geoms() == d.contact.geom[:d.ncon].tolist()
+      counts.add(d.ncon)
+      if task.get_termination(physics) is not None:
+        break
+  assert len(counts) >= 2  # the contacts came and went
+
+
 def test_advance_raises_on_a_warning_raised_since_the_last_step(balance):
   """RiderControl.advance checks the warning counters against the last
   step's (not a copy made each call): a warning raised since then is an

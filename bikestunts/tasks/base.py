@@ -52,6 +52,17 @@ def _invalid(qpos, qvel, warnings) -> bool:
           or warnings[_BADQVEL] > 0)
 
 
+@numba.njit(cache=True)
+def _ground_touched(geoms, world, tire) -> bool:
+  """Whether anything but a tire touches a world (terrain) geom, over the
+  step's (geom1, geom2) contact rows (compiled: every control step)."""
+  for k in range(geoms.shape[0]):
+    g1, g2 = geoms[k, 0], geoms[k, 1]
+    if (world[g1] or world[g2]) and not (tire[g1] or tire[g2]):
+      return True
+  return False
+
+
 @dataclasses.dataclass
 class Initial:
   """The initial-state distribution D: perturbations of speed, lean and
@@ -488,11 +499,9 @@ class BikeTask(base.Task):
     self._reads_outcomes = bool(self.outcomes_read())
     tires = [physics.model.name2id(P + w + '_tire', 'geom')
              for w in ('rear_wheel', 'front_wheel') if physics.has_joint(w)]
-    # Python tuples: indexed per contact, a numpy array costs ~0.1 µs a read.
-    self._world_geom = tuple((physics.model.geom_bodyid == 0).tolist())
-    tire = np.zeros(physics.model.ngeom, bool)
-    tire[tires] = True
-    self._tire_geom = tuple(tire.tolist())
+    self._world_geom = np.asarray(physics.model.geom_bodyid == 0)
+    self._tire_geom = np.zeros(physics.model.ngeom, bool)
+    self._tire_geom[tires] = True
     # Read every control step: the MjData views (its buffers never move) and
     # each searched action's (apply, low, high - low).
     data = physics.raw_data
@@ -532,7 +541,10 @@ class BikeTask(base.Task):
     applies only in a `search` phase; the phase's frozen policies and holds
     drive their own actions, and undriven targets stay where they were.
     """
-    action = np.asarray(action, float).tolist()  # Python floats: faster
+    # Python floats: faster (an array of any float or int type converts to
+    # the same values either way).
+    action = (action.tolist() if isinstance(action, np.ndarray)
+              else np.asarray(action, float).tolist())
     self.step_phase = self.phase  # the phase this step runs in
     dt = self.spec.control_dt
     if not self._phases:  # the task's actions, in `applied`'s order
@@ -578,12 +590,10 @@ class BikeTask(base.Task):
       sums[name] += abs(values[name])
     for name in self._tracked_commands:
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
-    data = physics.raw_data  # mujoco.MjData: no dm_control wrapper per field
-    contacts = data.contact.geom[:data.ncon].tolist() if data.ncon else []
-    self.fallen = self._has_fallen(physics, contacts)
+    self.fallen = self._has_fallen(physics, measured=True)
     if self._measuring_outcomes:
       self.outcomes.update(physics, self.context.time, not self.fallen,
-                           contacts, self.context)
+                           physics.contact_geoms(), self.context)
     if self._phases and not self.fallen:
       self._advance_phase(physics)
 
@@ -603,20 +613,16 @@ class BikeTask(base.Task):
     phases_lib.apply_start(self._phases[self.phase], self.targets,
                            self.spec.initial.speed, physics)
 
-  def _has_fallen(self, physics, contacts=None) -> bool:
+  def _has_fallen(self, physics, measured: bool = False) -> bool:
     """Whether the cycle has fallen.
 
     Args:
       physics: The scene's physics.
-      contacts: This step's (geom1, geom2) pairs, from `after_step`, which
-        has just measured the states (roll and pitch are then read from
-        them); None measures everything from the physics.
+      measured: Whether the states were just measured (`after_step`): roll
+        and pitch are then read from them, else from the physics.
     """
     term = self.spec.termination
-    measured = self._values if contacts is not None else {}
-    if contacts is None:
-      d = physics.raw_data
-      contacts = d.contact.geom[:d.ncon].tolist()
+    measured = self._values if measured else {}
     roll = measured.get('roll')
     if abs(physics.roll() if roll is None else roll) > term.max_roll:
       return True
@@ -624,13 +630,9 @@ class BikeTask(base.Task):
       pitch = measured.get('pitch')
       if abs(physics.pitch() if pitch is None else pitch) > term.max_pitch:
         return True
-    if term.ground_contact:
-      # Anything but a tire touching a world (terrain) geom is a fall.
-      world, tire = self._world_geom, self._tire_geom
-      for g1, g2 in contacts:  # a few contacts
-        if (world[g1] or world[g2]) and not (tire[g1] or tire[g2]):
-          return True
-    return False
+    # Anything but a tire touching a world (terrain) geom is a fall.
+    return bool(term.ground_contact and _ground_touched(
+        physics.contact_geom_array(), self._world_geom, self._tire_geom))
 
   def observation_vector(self) -> np.ndarray:
     """What policies see: the task's states in order, each divided by its

@@ -158,7 +158,7 @@ class Outcomes:
     """
     d = physics.raw_data
     if contacts is None:
-      contacts = d.contact.geom[:d.ncon].tolist()
+      contacts = physics.contact_geoms()
     contact = dict.fromkeys(self._wheels, False)
     touched = False
     tires, world, obstacle = self._tire_wheel, self._world, self._obstacle

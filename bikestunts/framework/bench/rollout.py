@@ -86,14 +86,17 @@ class HandPD:
                scales: Sequence[float] = (1.0, 1.0, 1.0, 1.0),
                record: Optional[list] = None):
     self.gains = tuple(float(g) for g in gains)
-    self.scales = np.asarray(scales, float)
+    self.scales = tuple(float(s) for s in scales)
     self.record = record
 
   def act(self, t: float, obs: np.ndarray) -> np.ndarray:
     del t
-    obs = np.asarray(obs, float) * self.scales
+    # On Python floats: the same products as an array's, without numpy's
+    # per-call cost on 4 values.
+    obs = [x * s for x, s in zip(np.asarray(obs, float).tolist(),
+                                 self.scales)]
     if self.record is not None:
-      self.record.append(obs)
+      self.record.append(np.array(obs))
     return np.array([pd_action(self.gains, obs[0], obs[2], obs[3])])
 
 

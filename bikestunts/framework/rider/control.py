@@ -143,6 +143,7 @@ class RiderControl:
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
+    self._seated: Optional[bool] = None  # last seat weld state written
 
   def reset(self) -> None:
     """Forgets the previous targets and the warnings raised so far (call
@@ -150,6 +151,7 @@ class RiderControl:
     self._previous = None
     self._crank_ref = None
     self._brakes = None
+    self._seated = None  # last seat weld state written
     self._warnings_before[:] = self.physics._warnings  # pylint: disable=protected-access
 
   def driven_wheel_speed(self) -> float:
@@ -205,8 +207,9 @@ class RiderControl:
         physics.set_brake('front', command.front_brake)
       physics.set_brake('rear', command.rear_brake)
       self._brakes = brakes
-    if command.seated is not None:
+    if command.seated is not None and command.seated != self._seated:
       self._d.eq_active[self._seat_weld] = command.seated
+      self._seated = command.seated
 
   def step(self, command: Command) -> None:
     """Applies a command and advances the physics by one control period."""

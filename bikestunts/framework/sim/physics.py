@@ -23,6 +23,8 @@ from bikestunts.framework.sim import scene as scene_lib
 
 P = names.BIKE_PREFIX
 _TERRAIN_GROUP = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # terrain: geom group 0
+_NO_CONTACTS = np.zeros((0, 2), np.int32)
+_NO_CONTACTS.setflags(write=False)
 _DOWN = np.array([0.0, 0.0, -1.0])
 free_joint_id = names.free_joint_id
 
@@ -55,10 +57,12 @@ class BikePhysics(mjcf.Physics):
     for name, value in getattr(self, '_initial_fields', {}).items():
       getattr(self.model, name)[:] = value
     super().reset(keyframe_id)
+    self.__dict__.pop('_contact_view', None)  # made again from data.contact
 
   def _reload_from_data(self, data, *args, **kwargs):
     super()._reload_from_data(data, *args, **kwargs)
-    for cached in ('raw_data', 'warning_counts', '_ix', '_body_ids'):  # old
+    for cached in ('raw_data', 'warning_counts', '_ix', '_body_ids',  # old
+                   '_contact_view', '_frame_xmat', '_frame_cvel'):
       self.__dict__.pop(cached, None)
 
   @functools.cached_property
@@ -66,6 +70,31 @@ class BikePhysics(mjcf.Physics):
     """The `mujoco.MjData` behind `data` (read in the control loop: an
     attribute, not dm_control's wrapper property, a few µs a step)."""
     return self.data.ptr
+
+  def contact_geom_array(self) -> np.ndarray:
+    """This step's contacts' (geom1, geom2), an (ncon, 2) int32 view.
+
+    A view of MuJoCo's contact buffer, made from `data.contact` at the
+    first contact after each reset: building `data.contact` costs ~1 µs,
+    and ~6 µs in the control loop, every step. MuJoCo writes the contacts
+    at the start of its arena, which stays put (tests/test_termination.py
+    compares the two every step of episodes).
+    """
+    d = self.raw_data
+    n = d.ncon
+    view = self.__dict__.get('_contact_view')
+    if view is None:
+      if not n:
+        return _NO_CONTACTS
+      geom = d.contact.geom  # (ncon, 2), a row per mjContact
+      view = self._contact_view = np.lib.stride_tricks.as_strided(
+          geom, shape=(d.narena // geom.strides[0], 2), strides=geom.strides,
+          writeable=False)
+    return view[:n]
+
+  def contact_geoms(self) -> list:
+    """This step's contacts as [geom1, geom2] pairs of Python ints."""
+    return self.contact_geom_array().tolist()
 
   @functools.cached_property
   def warning_counts(self) -> np.ndarray:
@@ -183,23 +212,33 @@ class BikePhysics(mjcf.Physics):
   # ---- frame orientation -----------------------------------------------------
   def frame_xmat(self) -> np.ndarray:
     """Rotation matrix (3x3) of the bicycle frame in the world."""
-    return self.raw_data.xmat[self._ix['frame']].reshape(3, 3)
+    return self._frame_xmat.reshape(3, 3)
 
   # roll, pitch and yaw read the raw row-major xmat (r[i, j] = x[3 i + j]):
   # they run every control step, and dm_control's wrapper costs µs a call.
+  # The frame's rows of xmat and cvel are views made once (MjData's buffers
+  # stay put); indexing MjData's fields makes a new array each time.
+  @functools.cached_property
+  def _frame_xmat(self) -> np.ndarray:
+    return self.raw_data.xmat[self._ix['frame']]
+
+  @functools.cached_property
+  def _frame_cvel(self) -> np.ndarray:
+    return self.raw_data.cvel[self._ix['frame']]
+
   def roll(self) -> float:
     """Roll (lean) angle α, rad; > 0 leaning right."""
-    r = self.raw_data.xmat[self._ix['frame']]
+    r = self._frame_xmat
     return math.atan2(r[7], r[8])
 
   def pitch(self) -> float:
     """Pitch angle β, rad; > 0 nose up."""
-    r = self.raw_data.xmat[self._ix['frame']]
+    r = self._frame_xmat
     return math.asin(min(max(float(r[6]), -1.0), 1.0))
 
   def yaw(self) -> float:
     """Heading γ, rad; > 0 turned left of +x."""
-    r = self.raw_data.xmat[self._ix['frame']]
+    r = self._frame_xmat
     return math.atan2(r[3], r[0])
 
   def heading_axes(self) -> tuple[np.ndarray, np.ndarray]:
@@ -211,13 +250,13 @@ class BikePhysics(mjcf.Physics):
   def frame_angular_velocity(self) -> np.ndarray:
     """World angular velocity of the frame, rad/s."""
     # cvel holds (angular, linear) about the subtree COM, in world axes.
-    return self.raw_data.cvel[self._ix['frame'], :3].copy()
+    return self._frame_cvel[:3].copy()
 
   def roll_rate(self) -> float:
     """α̇: angular velocity about the horizontal heading axis, rad/s."""
     # Python floats (no temporary arrays): this runs every control step.
     g = self.yaw()
-    w = self.raw_data.cvel[self._ix['frame']]
+    w = self._frame_cvel
     return float(w[0]) * math.cos(g) + float(w[1]) * math.sin(g)
 
   def pitch_rate(self) -> float:
@@ -228,7 +267,7 @@ class BikePhysics(mjcf.Physics):
   def yaw_rate(self) -> float:
     """γ̇: angular velocity about world z, rad/s."""
     # A float read (no copy): the outcomes read it every control step.
-    return float(self.raw_data.cvel[self._ix['frame'], 2])
+    return float(self._frame_cvel[2])
 
   # ---- joints --------------------------------------------------------------
   def steer_angle(self) -> float:
@@ -279,7 +318,7 @@ class BikePhysics(mjcf.Physics):
   def forward_speed(self) -> float:
     """Frame velocity along its horizontal heading, m/s."""
     g = self.yaw()
-    _, _, _, vx, vy, _ = self.raw_data.cvel[self._ix['frame']].tolist()
+    _, _, _, vx, vy, _ = self._frame_cvel.tolist()
     # cvel's linear part is at the subtree COM; fine for heading speed.
     return vx * math.cos(g) + vy * math.sin(g)
 
