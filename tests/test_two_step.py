@@ -123,6 +123,28 @@ def test_the_frozen_part_never_changes_while_the_network_grows(tmp_path):
   assert grown >= 1   # the search added hidden nodes of its own
 
 
+def test_new_nodes_go_above_the_second_steps_outputs(tmp_path):
+  """A first step without hidden nodes has only output 0, but the second
+  step has outputs 0 and 1: its new hidden nodes must not take key 1 (they
+  did, and neat's add-node mutation failed its assertion, whenever nothing
+  pickled the config in between: `evaluator=serial`)."""
+  path, _ = first_step_policy(tmp_path, hidden=0)
+  search = algorithms.neat_search(  # rear_accel first, as in the unicycle
+      len(STATES), 2, seed=5, pop_size=30, freeze=path, state_names=STATES,
+      action_names=['rear_accel', 'torso_coronal_rate'],
+      genome_params=dict(node_add_prob=0.5, conn_add_prob=0.5, bias=True))
+  assert set(search.frozen.nodes) == {0}
+  rng = np.random.default_rng(2)
+  outputs = set(search.config.genome_config.output_keys)
+  hidden = set()
+  for _ in range(4):
+    candidates = search.ask()
+    for c in candidates:
+      hidden |= set(c.genome.nodes) - outputs
+    search.tell(rng.uniform(0, 1, len(candidates)))
+  assert outputs == {0, 1} and hidden and min(hidden) > max(outputs)
+
+
 def test_resume_keeps_the_frozen_part(tmp_path):
   path, _ = first_step_policy(tmp_path)
   a = second_step_search(path)

@@ -151,7 +151,10 @@ class FrozenPart:
 
 
 def reserve_node_keys(frozen: Optional[FrozenPart], genome_config) -> None:
-  """Makes neat's new hidden-node keys start above the frozen nodes."""
+  """Makes neat's new hidden-node keys start above the frozen nodes and the
+  second step's output nodes (a second step with more actions than the
+  first has outputs above the frozen keys: the unicycle's torso twist)."""
   import itertools  # pylint: disable=import-outside-toplevel
   if frozen is not None and genome_config.node_indexer is None:
-    genome_config.node_indexer = itertools.count(frozen.next_node_key)
+    genome_config.node_indexer = itertools.count(max(
+        frozen.next_node_key, max(genome_config.output_keys) + 1))
