@@ -2,18 +2,14 @@
 # The unicycle from rest (the paper, §6: "To start riding, the clown first
 # pedals backward, which leans the unicycle to the front. He then
 # accelerates until the actual speed matches the user-specified desired
-# speed."): the unicycle task starting at 0 m/s, upright, the pedalling
-# target at 0 and allowed down to -1 m/s (pedalling backward). The earlier
-# one-step rolling-start policy (docs/policies/unicycle_one_step) does this
-# start when given these initial states (docs/stunts.md: 100/100 up 10 s,
-# backward for 0.2 s, then forward); the two-step zoo:unicycle does not:
-#   bikestunts-eval policy=docs/policies/unicycle_one_step/best.policy
-#     task.initial.speed=0.0 task.initial.speed_noise=0.0
-#     task.initial.roll_noise=0.01 task.initial.roll_rate_noise=0.05
-#     +task.rider.wheel_speed_min=-1.0
-# Trained on this config itself (NEAT, 20 generations; also on the frozen
-# unicycle_step1), the search found no policy that reached 2 m/s and
-# stayed up (0 and 8 of 100).
+# speed."): the unicycle task starting at 0 m/s, upright, pedalling allowed
+# down to -1 m/s (backward). The desired speed is a ramp: 0 until 0.5 s,
+# then up to 2 m/s by 3.5 s (the success rule's mean |Δv_r| <= 0.3 is
+# against it). zoo:unicycle_start is NEAT on the frozen zoo:unicycle:
+#   bikestunts-train task=unicycle_start algo.freeze=zoo:unicycle
+# It starts by pedalling forward while leaning forward, not backward
+# (docs/stunts.md). With a constant 2 m/s desired speed from rest, no search
+# found a policy that reached 2 m/s and stayed up (0, 8 and 32 of 100).
 defaults:
   - /task/unicycle
 
@@ -21,3 +17,5 @@ task:
   name: unicycle_start
   initial: {speed: 0.0, speed_noise: 0.0, roll_noise: 0.01, roll_rate_noise: 0.05}
   rider: {seated: true, wheel_speed_min: -1.0}
+  commands:
+    rear_wheel_speed: {kind: ramp, value: 0.0, high: 2.0, start: 0.5, ramp: 3.0}
