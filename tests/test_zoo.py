@@ -20,6 +20,7 @@ CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
           'pivot_balance': (4, 0.75), 'bunny_hop': (6, 0.5),
           'balance_steer_bumpy': (4, 0.75), 'stairs': (4, 1.0),
           'high_wheeler': (4, 1.0), 'unicycle': (8, 0.75),
+          'unicycle_start': (8, 0.75),
           # Two-step learning's first step (the 20 cm tire): up the whole
           # 10 s in 40% of 30 episodes; the second step is zoo:unicycle.
           'unicycle_step1': (6, 0.16)}
