@@ -622,12 +622,12 @@ class BikeTask(base.Task):
         and pitch are then read from them, else from the physics.
     """
     term = self.spec.termination
-    measured = self._values if measured else {}
-    roll = measured.get('roll')
+    values = self._values if measured else {}
+    roll = values.get('roll')
     if abs(physics.roll() if roll is None else roll) > term.max_roll:
       return True
     if term.max_pitch is not None:
-      pitch = measured.get('pitch')
+      pitch = values.get('pitch')
       if abs(physics.pitch() if pitch is None else pitch) > term.max_pitch:
         return True
     # Anything but a tire touching a world (terrain) geom is a fall.
