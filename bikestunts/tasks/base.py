@@ -313,11 +313,11 @@ class BikeTask(base.Task):
     # Every action any source drives, in a fixed order (the recorded ones).
     self._all_actions = actions_lib.lookup(list(dict.fromkeys(
         list(spec.actions) + phases_lib.actions_of(self._phases))))
-    self._by_name = {a.name: a for a in self._all_actions}
     self._slot = {a.name: k for k, a in enumerate(self._all_actions)}
+    self._searched_slots = [self._slot[a.name] for a in self._actions]
     self._phase_frozen = [[phases_lib.load_frozen(s) for s in p.frozen]
                           for p in self._phases]
-    self._phase_hold = [[(self._by_name[n], float(v))
+    self._phase_hold = [[(self._slot[n], float(v))
                          for n, v in dict(p.hold).items()]
                         for p in self._phases]
     # Step-reward terms: the task's, and each phase's own (labelled
@@ -503,13 +503,13 @@ class BikeTask(base.Task):
     self._tire_geom = np.zeros(physics.model.ngeom, bool)
     self._tire_geom[tires] = True
     # Read every control step: the MjData views (its buffers never move) and
-    # each searched action's (apply, low, high - low).
+    # each action's (apply, low, high - low), by slot.
     data = physics.raw_data
     self._invalid_args = (data.qpos, data.qvel, physics.warning_counts)
     self._action_maps = [
         (a.apply, a.low, (a.high if a.high is not None
                           else physics.brake_limit('front')) - a.low)
-        for a in self._actions]
+        for a in self._all_actions]
 
   def _update_commands(self) -> None:
     """Each command's value now: that of its last segment started by now
@@ -546,29 +546,26 @@ class BikeTask(base.Task):
     action = (action.tolist() if isinstance(action, np.ndarray)
               else np.asarray(action, float).tolist())
     self.step_phase = self.phase  # the phase this step runs in
+    # (slot in `applied`, normalized value) of every action driven now.
+    if not self._phases:
+      pairs = zip(self._searched_slots, action)
+    else:
+      k = self.phase
+      pairs = (list(zip(self._searched_slots, action))
+               if self._phases[k].search else [])
+      for frozen in self._phase_frozen[k]:
+        out = np.asarray(frozen.act(self.policy_time, self._values)).tolist()
+        pairs += [(self._slot[n], v) for n, v in zip(frozen.actions, out)]
+      pairs += self._phase_hold[k]
+      self.applied[:] = np.nan
+    targets, applied, maps = self.targets, self.applied, self._action_maps
     dt = self.spec.control_dt
-    if not self._phases:  # the task's actions, in `applied`'s order
-      targets, applied = self.targets, self.applied
-      for k, ((apply, low, span), value) in enumerate(
-          zip(self._action_maps, action)):
-        value = min(max(value, -1.0), 1.0)
-        applied[k] = value
-        apply(targets, low + (value + 1.0) * 0.5 * span, dt)
-      self.control.apply(targets.command())
-      return
-    k = self.phase
-    pairs = list(zip(self._actions, action)) if self._phases[k].search else []
-    for frozen in self._phase_frozen[k]:
-      out = np.asarray(frozen.act(self.policy_time, self._values)).tolist()
-      pairs += [(self._by_name[n], v) for n, v in zip(frozen.actions, out)]
-    pairs += self._phase_hold[k]
-    self.applied[:] = np.nan
-    for a, value in pairs:
+    for slot, value in pairs:
+      apply, low, span = maps[slot]
       value = min(max(value, -1.0), 1.0)
-      self.applied[self._slot[a.name]] = value
-      high = a.high if a.high is not None else physics.brake_limit('front')
-      a.apply(self.targets, a.low + (value + 1.0) * 0.5 * (high - a.low), dt)
-    self.control.apply(self.targets.command())
+      applied[slot] = value
+      apply(targets, low + (value + 1.0) * 0.5 * span, dt)
+    self.control.apply(targets.command())
 
   @property
   def policy_time(self) -> float:
