@@ -201,21 +201,37 @@ def test_saving_state_every_generation_does_not_change_the_run():
 
 
 def test_backends_and_worker_counts_identical():
+  """Serial, 2 and 1 worker processes (4 and 8 chunks) give the same runs.
+
+  NEAT runs until it has added hidden nodes: neat's genome config draws a
+  node key whenever it is pickled or deep-copied, so sending candidates to
+  workers, or logging the stats (the serial run logs each generation three
+  times), must not change the keys the search's mutations get.
+  """
   results = []
-  backends = [evaluators.SerialEvaluator(),
-              evaluators.ProcessEvaluator(workers=2),
-              evaluators.ProcessEvaluator(workers=1)]
+  backends = [(evaluators.SerialEvaluator(), 3),
+              (evaluators.ProcessEvaluator(workers=2), 0),
+              (evaluators.ProcessEvaluator(workers=1), 0)]
   try:
-    for evaluator in backends:
-      neat_run = run(search.NeatSearch(neat_config(), seed=5, generations=3),
-                     noisy_and_fitness, evaluator)
+    for evaluator, logs in backends:
+      neat_search = search.NeatSearch(neat_config(), seed=5, generations=25)
+      neat_run = []
+      while not neat_search.done:
+        values = evaluator.map(noisy_and_fitness, neat_search.ask(),
+                               neat_search.generation_seed)
+        neat_run.append(neat_search.tell(values))
+        for _ in range(logs):
+          neat_run[-1].scalars()
+      population = [neat_policy.genome_to_state(c.genome)
+                    for c in neat_search.ask()]
       cma_run = run(search.CmaSearch(np.zeros(3), 0.3, seed=5, pop_size=8,
                                      generations=3),
                     noisy_quadratic, evaluator)
-      results.append((scalars(neat_run), scalars(cma_run)))
+      results.append((scalars(neat_run), population, scalars(cma_run)))
   finally:
-    for evaluator in backends:
+    for evaluator, _ in backends:
       evaluator.close()
+  assert max(len(g['nodes']) for g in results[0][1]) > 1  # hidden nodes
   assert results[0] == results[1] == results[2]
   assert results[0][0][0]['best'] != results[0][0][1]['best']
 

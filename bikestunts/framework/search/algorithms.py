@@ -64,9 +64,10 @@ class GenerationStats:
 
   def scalars(self):
     """Numeric fields only (for TensorBoard / JSON logs)."""
-    out = dataclasses.asdict(self)
-    out.pop('best_ever_candidate')
-    return {k: v for k, v in out.items() if v is not None}
+    # Not dataclasses.asdict: it would deep-copy the candidate.
+    return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+            if f.name != 'best_ever_candidate'
+            and getattr(self, f.name) is not None}
 
 
 class Search:
@@ -252,6 +253,25 @@ def topology(genome, config):
   return hidden, enabled
 
 
+def _candidate_config(config):
+  """A shallow copy of a neat config, for candidates, without the node-key
+  counter.
+
+  neat's genome config pickles its counter by drawing the next key from it.
+  Candidates sent to worker processes would each time take a key that the
+  search's next add-node mutation then does not get, and the result would
+  depend on the evaluator and its chunking. Networks need no counter.
+  (`copy.copy` would draw too: it goes through `__getstate__`.)
+  """
+  genome_config = object.__new__(type(config.genome_config))
+  genome_config.__dict__.update(config.genome_config.__dict__)
+  genome_config.node_indexer = None
+  candidate_config = object.__new__(type(config))
+  candidate_config.__dict__.update(config.__dict__)
+  candidate_config.genome_config = genome_config
+  return candidate_config
+
+
 class NeatSearch(Search):
   """NEAT through neat-python's own `Population`, one generation per tell.
 
@@ -317,8 +337,8 @@ class NeatSearch(Search):
 
   def _ask(self):
     population = self.population.population
-    return [NeatCandidate(population[k], self.config)
-            for k in sorted(population)]
+    config = _candidate_config(self.config)
+    return [NeatCandidate(population[k], config) for k in sorted(population)]
 
   def _snapshot(self, candidate):
     # Elites are the same objects next generation (their fitness gets
