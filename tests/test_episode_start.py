@@ -168,11 +168,26 @@ def test_a_start_pitch_lifts_one_wheel(task_name, terrain, pitch, up, down):
   assert pitches.max() - pitches.min() > 0.05   # the noise is drawn
 
 
-def test_a_start_pitch_on_the_unicycle_is_refused():
-  with pytest.raises(config_lib.ConfigError,
-                     match=r"task.initial.pitch=0.2 .*bike 'unicycle' has "
-                     'one wheel'):
-    _build('task=unicycle', '+task.initial.pitch=0.2')
+def test_a_unicycle_start_pitch_leans_about_the_hub():
+  """The unicycle leans about its hub (its tire stays on the ground, the
+  pitch state reads the lean), and unicycle_start starts at rest at static
+  balance: the centre of mass of clown and unicycle over the contact (it
+  is 6.9 cm ahead upright), to 1 mm at the nominal lean."""
+  def com_ahead(task, physics):
+    hub = physics.named.data.xpos['bike/rear_wheel']
+    return physics.data.subtree_com[0][0] - hub[0]
+
+  task, physics = _build('task=unicycle', '+task.initial.pitch=0.0')
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  assert com_ahead(task, physics) == pytest.approx(0.069, abs=0.002)
+  task, physics = _build('task=unicycle_start', 'task.initial.pitch_noise=0')
+  task._random = np.random.RandomState(0)
+  task.initialize_episode(physics)
+  assert physics.pitch() == pytest.approx(0.0857, abs=1e-6)
+  assert abs(com_ahead(task, physics)) < 0.001
+  assert abs(physics.tire_height('rear_wheel')) < 0.002
+  assert abs(physics.forward_speed()) < 1e-5
 
 
 def test_an_episode_does_not_depend_on_the_episodes_before_it():

@@ -146,6 +146,19 @@ def test_distance_and_upright_after_a_fall(stunt):
   assert v['distance_m'] == pytest.approx(50 * 0.05)
 
 
+def test_backward_is_along_the_start_heading(stunt):
+  """Heading 90 deg (+y): 0.3 m back along -y, then 2 m forward and 5 m
+  sideways: backward 0.3 m (sideways is not backward), distance 5.28 m."""
+  _, task = stunt
+  yaw = np.pi / 2
+  back = [sample(yaw=yaw, xy=(0.0, -0.01 * k)) for k in range(31)]
+  ahead = [sample(yaw=yaw, xy=(-0.05 * k, -0.3 + 0.02 * k))
+           for k in range(1, 101)]
+  v = run(task, back + ahead)
+  assert v['backward_m'] == pytest.approx(0.3)
+  assert v['distance_m'] == pytest.approx(np.hypot(5.0, 1.7))
+
+
 def test_settled_counts_the_last_unbroken_calm_time(stunt):
   """Settled: both tires down, lean <= 0.1 rad, yaw rate <= 0.3 rad/s;
   any step outside restarts the count."""

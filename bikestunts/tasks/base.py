@@ -360,12 +360,6 @@ class BikeTask(base.Task):
     if physics.scene.rider is None:
       raise ValueError(f'task {self.spec.name!r} needs a rider (rider=adult)')
     actions_lib.check_bike(self._all_actions, bike, self.spec.name)
-    init = self.spec.initial
-    if (init.pitch or init.pitch_noise) and bike.is_unicycle:
-      raise config_lib.ConfigError(
-          f'task.initial.pitch={init.pitch:g} (noise {init.pitch_noise:g}): '
-          f'a start pitch tilts about a grounded wheel; bike {bike.name!r} '
-          'has one wheel (use task.initial.pitch=0)')
     available = outcomes_lib.names(physics.scene.arena.features)
     terrain = physics.scene.arena.model.model
     for key in ('at_least', 'at_most'):

@@ -18,6 +18,7 @@ tire (`BikePhysics.tire_height`); a tire is *up* at 2 cm or more.
 | heading_change_deg | largest |yaw change| from the start, deg |
 | rear_up_turn_deg | largest |yaw change| within one rear-up run (a pivot), deg |
 | distance_m | horizontal distance of the frame from its start, m |
+| backward_m | farthest the frame has been behind its start, along the start heading (a unicycle pedalling backward to start), m |
 | after_landing_s | time upright since both tires came down after the last tire-up run of 0.1 s or more (0 if none), s |
 | settled_s | time, up to now, that the cycle has been settled: upright, every tire on the ground, lean at most 0.1 rad, yaw rate at most 0.3 rad/s (0 when it is not): ready for the next stunt, s |
 | phases_completed | phases of the task that ended upright (0 without phases) |
@@ -51,7 +52,7 @@ SETTLED_YAW_RATE = 0.3   # rad/s: and at most this turning rate
 COMMON = ('upright_s', 'front_up_s', 'rear_up_s', 'both_up_s',
           'front_lifted_s', 'rear_hops',
           'max_front_height_m', 'max_rear_height_m', 'max_clearance_m',
-          'heading_change_deg', 'rear_up_turn_deg', 'distance_m',
+          'heading_change_deg', 'rear_up_turn_deg', 'distance_m', 'backward_m',
           'after_landing_s', 'settled_s', 'phases_completed')
 _AHEAD = ('feature_distance_m', 'feature_time_s')
 BY_FEATURE = {
@@ -137,6 +138,7 @@ class Outcomes:
     self._yaw = first.yaw
     self._unwrapped = 0.0
     self._xy0 = first.xy
+    self._ahead0 = (math.cos(first.yaw), math.sin(first.yaw))
     self._runs = {'front': 0, 'rear': 0, 'both': 0, 'lifted': 0}
     self._hops, self._rear_down = 0, True
     self._turn0 = None
@@ -198,8 +200,10 @@ class Outcomes:
     self._yaw = m.yaw
     v['heading_change_deg'] = max(v['heading_change_deg'],
                                   abs(math.degrees(self._unwrapped)))
-    v['distance_m'] = math.hypot(m.xy[0] - self._xy0[0],
-                                 m.xy[1] - self._xy0[1])
+    dx, dy = m.xy[0] - self._xy0[0], m.xy[1] - self._xy0[1]
+    v['distance_m'] = math.hypot(dx, dy)
+    v['backward_m'] = max(v['backward_m'],
+                          -(dx * self._ahead0[0] + dy * self._ahead0[1]))
     hr = m.height['rear_wheel']
     v['max_rear_height_m'] = max(v['max_rear_height_m'], hr)
     if self._two_wheels:

@@ -395,7 +395,8 @@ class BikePhysics(mjcf.Physics):
     The wheels spin at speed / radius (rolling without slip). A `pitch`
     (rad, > 0 nose up) tilts the cycle about the axle of the wheel that
     stays down (the rear for a wheelie, the front for an endo), so that its
-    tire stays on the ground; the other tire is then up.
+    tire stays on the ground; the other tire is then up. A unicycle leans
+    about its hub.
     """
     root_qpos = self.root_qpos()
     adr = self.model.jnt_qposadr[self.root_joint_id()]
@@ -428,12 +429,12 @@ class BikePhysics(mjcf.Physics):
 
   def _tilt(self, pitch: float) -> None:
     """Rotates the cycle by `pitch` about the world's lateral axis through
-    the axle of the wheel that stays down."""
-    if not self.has_joint('front_wheel'):
-      raise ValueError('a start pitch needs two wheels (the unicycle pitches '
-                       'about its hub)')
+    the axle of the wheel that stays down (a unicycle's only wheel: its
+    frame and rider lean about the hub)."""
     # About the axle: the tire stays on the ground as it turns about it.
-    tire = self._ix['tire']['rear_wheel' if pitch > 0 else 'front_wheel']
+    down = ('rear_wheel' if pitch > 0 or not self.has_joint('front_wheel')
+            else 'front_wheel')
+    tire = self._ix['tire'][down]
     pivot = self.raw_data.geom_xpos[tire].copy()
     root = self.root_qpos()
     turn = np.array([math.cos(-pitch / 2), 0.0, math.sin(-pitch / 2), 0.0])
