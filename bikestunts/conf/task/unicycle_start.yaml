@@ -15,7 +15,10 @@ defaults:
 
 task:
   name: unicycle_start
-  initial: {speed: 0.0, speed_noise: 0.0, roll_noise: 0.01, roll_rate_noise: 0.05}
+  # At rest and at static balance: the frame leans back 0.0857 rad about the
+  # hub, which puts the centre of mass of clown and unicycle over the contact
+  # (upright, it is 6.9 cm ahead of it), ± 0.01 rad.
+  initial: {speed: 0.0, speed_noise: 0.0, roll_noise: 0.01, roll_rate_noise: 0.05, pitch: 0.0857, pitch_noise: 0.01}
   rider: {seated: true, wheel_speed_min: -1.0}
   commands:
     rear_wheel_speed: {kind: ramp, value: 0.0, high: 2.0, start: 0.5, ramp: 3.0}
