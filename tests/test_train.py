@@ -217,3 +217,26 @@ def test_neat_learns_to_balance_and_steer(tmp_path):
   assert summary['mean_upright_s'] >= 9.9, summary
   assert summary['success_rate'] >= 0.8, summary
   assert summary['mean_abs_handlebar_error'] < 0.06, summary
+
+
+def test_neat_training_is_the_same_serial_and_on_workers(tmp_path):
+  """Same seed, same run for the serial evaluator and 2 worker processes,
+  with NEAT growing hidden nodes (node_add_prob 0.5): the objective and
+  candidates sent to the workers must not take node keys from the search
+  (neat-python draws one whenever its config is pickled)."""
+  runs_ = []
+  for name, evaluator in (('serial', 'evaluator=serial'),
+                          ('process', 'evaluator=process')):
+    out = tmp_path / name
+    _train(out, 'policy.node_add_prob=0.5', 'algo.pop_size=12',
+           'algo.generations=6', 'task.horizon=40', evaluator)
+    with open(out / 'checkpoint.pkl', 'rb') as f:
+      search = pickle.load(f)['search']
+    population = pickle.loads(search['algo']['population']).population
+    with open(out / 'best.policy', 'rb') as f:
+      runs_.append((f.read(), _result(out)['best_value'],
+                    plot.read_scalars(str(out), 'value/mean'),
+                    {k: sorted(g.nodes) for k, g in population.items()}))
+  assert runs_[0] == runs_[1]
+  hidden = [k for nodes in runs_[0][3].values() for k in nodes if k > 0]
+  assert hidden   # (node 0 is the steer-rate output)

@@ -253,9 +253,9 @@ def topology(genome, config):
   return hidden, enabled
 
 
-def _candidate_config(config):
-  """A shallow copy of a neat config, for candidates, without the node-key
-  counter.
+def candidate_config(config):
+  """A shallow copy of a neat config, for candidates and objectives (what
+  goes to workers), without the node-key counter.
 
   neat's genome config pickles its counter by drawing the next key from it.
   Candidates sent to worker processes would each time take a key that the
@@ -337,7 +337,7 @@ class NeatSearch(Search):
 
   def _ask(self):
     population = self.population.population
-    config = _candidate_config(self.config)
+    config = candidate_config(self.config)
     return [NeatCandidate(population[k], config) for k in sorted(population)]
 
   def _snapshot(self, candidate):

@@ -18,6 +18,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from bikestunts import policies
+from bikestunts.framework.search import algorithms
 from bikestunts.tasks import rollout
 
 NEAT_ALGOS = ('neat_search',)
@@ -114,7 +115,11 @@ def make_search(cfg, num_obs: int, num_actions: int):
                   genome_params=genome,
                   state_names=list(plain['task']['states']),
                   action_names=list(plain['task']['actions']))
-    objective = EpisodeObjective(scene_cfg, 'neat', neat_config=search.config)
+    # Sent to the workers with every chunk: not the search's own config
+    # (neat draws a node key from it on each pickle).
+    objective = EpisodeObjective(
+        scene_cfg, 'neat',
+        neat_config=algorithms.candidate_config(search.config))
   elif _algo_kind(cfg) == 'ppo':
     search = make(env_cfg=scene_cfg, seed=cfg.seed,
                   hidden=list(policy_cfg['hidden']))
