@@ -194,3 +194,26 @@ def test_two_step_wheelie_trains_from_the_command_line(tmp_path):
   assert proc.returncode == 2
   assert 'algo.freeze=' in proc.stderr and 'that this task lacks' in (
       proc.stderr), proc.stderr
+
+
+def test_a_warm_start_begins_at_the_policy_and_leaves_it_free(tmp_path):
+  """algo.initial: the first genome is the policy's network exactly (the
+  same actions), the others are mutated copies, and the search then
+  changes the genes (nothing is frozen)."""
+  path, first = first_step_policy(tmp_path)
+  search = algorithms.neat_search(
+      len(STATES), len(ACTIONS), seed=5, pop_size=20, initial=path,
+      state_names=STATES, action_names=ACTIONS,
+      genome_params=dict(bias=True, weight_mutate_rate=0.8))
+  part = frozen_part.FrozenPart.from_policy(path, STATES, ACTIONS)
+  candidates = search.ask()
+  assert part.holds(candidates[0].genome)
+  assert not all(part.holds(c.genome) for c in candidates[1:])
+  policy = neat_policy.NeatPolicy(candidates[0].genome, search.config)
+  for obs, first_obs in obs_pairs(np.random.default_rng(0)):
+    assert policy.act(0.0, obs)[1] == pytest.approx(
+        first.act(0.0, first_obs)[0], abs=1e-12)
+  for _ in range(3):
+    candidates = search.ask()
+    search.tell([float(i) for i in range(len(candidates))])
+  assert not any(part.holds(c.genome) for c in search.ask())

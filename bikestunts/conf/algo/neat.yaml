@@ -10,3 +10,4 @@ survival_threshold: 0.2
 structural_mutation: true
 patience: 3              # stop after 3 generations without a new best (paper §5.2.3)
 freeze: null             # two-step learning: a first step's NEAT policy (zoo:<task> or its best.policy, run.yaml beside it) kept frozen in every genome (docs/learning.md)
+initial: null            # warm start: a NEAT policy (zoo:<task> or its best.policy, run.yaml beside it) that every genome of the first generation starts from, mutated; nothing stays frozen (docs/learning.md)

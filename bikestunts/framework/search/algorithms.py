@@ -292,10 +292,13 @@ class NeatSearch(Search):
     reporters: extra neat reporters (plug-ins) to add to the population.
     frozen: A `frozen_part.FrozenPart` (two-step learning): every genome
       holds it exactly, from the initial population on.
+    initial: A `frozen_part.FrozenPart` to start from (a warm start): every
+      genome of the initial population holds it, and all but the first are
+      then mutated once; the search changes it freely afterwards.
   """
 
   def __init__(self, neat_config, seed, generations=50, patience=None,
-               reporters=(), frozen=None):
+               reporters=(), frozen=None, initial=None):
     super().__init__(seed, generations, patience)
     import neat  # pylint: disable=import-outside-toplevel
     config = copy.deepcopy(neat_config)
@@ -306,11 +309,25 @@ class NeatSearch(Search):
     # Population(seed=...) reseeds global random; _with_rng confines it.
     self.population = self._with_rng(
         lambda: neat.Population(config, seed=self.seed))
+    if initial is not None:
+      self._with_rng(self._start_from, initial)
     self.frozen = frozen
     if frozen is not None:
       frozen_part.reserve_node_keys(frozen, self.config.genome_config)
       self._impose_frozen(initial=True)
     self._add_reporters()
+
+  def _start_from(self, initial):
+    genome_config = self.config.genome_config
+    frozen_part.reserve_node_keys(initial, genome_config)
+    population = self.population.population
+    for i, key in enumerate(sorted(population)):
+      initial.impose(population[key], genome_config, initial=True)
+      if i:
+        population[key].mutate(genome_config)
+    # Speciate the new genomes (neat speciated the random ones).
+    self.population.species.speciate(self.config, population,
+                                     self.population.generation)
 
   @property
   def config(self):
@@ -483,7 +500,7 @@ class CmaSearch(Search):
 def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
                 survival_threshold=0.2, structural_mutation=True,
                 patience=None, reporters=(), genome_params=None, freeze=None,
-                state_names=(), action_names=()):
+                initial=None, state_names=(), action_names=()):
   """Builds a NeatSearch from algo/neat*.yaml fields (Hydra `_partial_`).
 
   `genome_params` are the policy config's mutation settings
@@ -491,13 +508,17 @@ def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
   first step's NEAT policy (a file with its run.yaml, or `zoo:<task>`) to
   keep frozen in every genome (two-step learning, `frozen_part`); the app
   supplies the task's `state_names` and `action_names` it is mapped onto.
+  `initial` names a NEAT policy the same way to start from (a warm start:
+  the initial population holds it, mutated; nothing stays frozen).
   """
-  frozen = (None if freeze is None else frozen_part.FrozenPart.from_policy(
-      freeze, state_names, action_names))
+  frozen, start = (
+      None if source is None else frozen_part.FrozenPart.from_policy(
+          source, state_names, action_names, key=key)
+      for source, key in ((freeze, 'algo.freeze'), (initial, 'algo.initial')))
   from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
   config = neat_policy.make_neat_config(
       num_inputs, num_outputs, pop_size=pop_size,
       survival_threshold=survival_threshold,
       structural_mutation=structural_mutation, **dict(genome_params or {}))
   return NeatSearch(config, seed, generations=generations, patience=patience,
-                    reporters=reporters, frozen=frozen)
+                    reporters=reporters, frozen=frozen, initial=start)

@@ -52,7 +52,8 @@ class FrozenPart:
   @classmethod
   def from_genome(cls, source: str, genome, first_states: Sequence[str],
                   first_actions: Sequence[str], states: Sequence[str],
-                  actions: Sequence[str]) -> 'FrozenPart':
+                  actions: Sequence[str],
+                  key: str = 'algo.freeze') -> 'FrozenPart':
     """Maps a first-step genome onto the second step's states and actions.
 
     Raises:
@@ -63,7 +64,9 @@ class FrozenPart:
       missing = [n for n in first if n not in second]
       if missing:
         raise config_lib.ConfigError(
-            f'algo.freeze={source}: the first step has {kind} {missing} '
+            f'{key}={source}: '
+            + ('the first step' if key == 'algo.freeze' else 'the policy')
+            + f' has {kind} {missing} '
             f'that this task lacks; the task\'s {kind}: {list(second)} '
             '(the second step adds to the first)')
     keys = {-1 - i: -1 - list(states).index(n)
@@ -79,20 +82,21 @@ class FrozenPart:
 
   @classmethod
   def from_policy(cls, source: str, states: Sequence[str],
-                  actions: Sequence[str]) -> 'FrozenPart':
+                  actions: Sequence[str],
+                  key: str = 'algo.freeze') -> 'FrozenPart':
     """The frozen part of a NEAT policy file (or `zoo:<task>`) with its
-    run.yaml, for a task with these states and actions."""
+    run.yaml, for a task with these states and actions (`key`: the config
+    key that named it, for errors)."""
     from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
     from bikestunts.tasks import phases  # pylint: disable=import-outside-toplevel
     first = phases.load_frozen(source)
     if not isinstance(first.policy, neat_policy.NeatPolicy):
       raise config_lib.ConfigError(
-          f'algo.freeze={source}: a {type(first.policy).__name__}; two-step '
-          'learning freezes a NEAT network (a first step trained with '
-          'algo=neat or neat_fixed)')
+          f'{key}={source}: a {type(first.policy).__name__}; it must be a '
+          'NEAT network (trained with algo=neat or neat_fixed)')
     return cls.from_genome(source, first.policy.genome,
                            [s.name for s in first.states], first.actions,
-                           states, actions)
+                           states, actions, key=key)
 
   @property
   def next_node_key(self) -> int:
