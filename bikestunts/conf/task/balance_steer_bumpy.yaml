@@ -1,6 +1,10 @@
 # @package _global_
 # Balance and steering on a bumpy height field, h ~ U(0, 0.05) m.
 # Table 4, balance and steering (bumpy): task_base's torque limits.
+# zoo:balance_steer_bumpy is two runs: this task as balance_steer_bumpy_step1
+# (NEAT, 6 generations), then a refinement warm-started from it (see its
+# COMMAND: 6 episodes a candidate, 20 validation episodes, weight steps 0.2):
+# 95% / 96% on a held-out field (docs/stunts.md).
 defaults:
   - /task_base
   - override /bike: road

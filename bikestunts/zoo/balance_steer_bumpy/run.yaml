@@ -1,3 +1,9 @@
+seed: 0
+resume: false
+time_limit_s: null
+validation:
+  candidates: 2
+  episodes: 20
 bike:
   name: road
   wheelbase: 0.989
@@ -112,7 +118,7 @@ task:
     eps: 0.05
   horizon: 1000
   control_dt: 0.01
-  episodes: 3
+  episodes: 6
   initial:
     speed: 4.0
     speed_noise: 0.5
@@ -143,21 +149,22 @@ policy:
   conn_add_prob: 0.05
   weight_init_stdev: 1.0
   weight_mutate_rate: 0.8
-  weight_mutate_power: 0.5
+  weight_mutate_power: 0.2
   bias: false
 algo:
   name: neat
   _target_: bikestunts.framework.search.algorithms.neat_search
   _partial_: true
   pop_size: 90
-  generations: 6
+  generations: 2
   survival_threshold: 0.2
   structural_mutation: true
   patience: null
   freeze: null
+  initial: zoo:balance_steer_bumpy_step1
 evaluator:
   _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
-  workers: 1
+  workers: null
   failed_value: 0.0
   start_method: spawn
   chunks_per_worker: 4
@@ -170,8 +177,3 @@ sim:
   tolerance: 1.0e-08
   noslip_iterations: 0
   impratio: 1.0
-seed: 0
-resume: false
-validation:
-  candidates: 2
-  episodes: 6
