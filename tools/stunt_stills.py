@@ -1,6 +1,7 @@
 """Regenerates the stills of docs/stunts.md from the zoo policies.
 
     MUJOCO_GL=egl .venv/bin/python tools/stunt_stills.py [task ...] [--seed N]
+        [--times T1,T2,...] [--speed]
 
 For each zoo task (default: every one with phases), runs one fresh episode
 (seed `--seed`, drawn as bikestunts-eval draws its first episode) through
@@ -11,7 +12,8 @@ after it, each labelled with its time and phase. A task without phases
 (`stairs`, `balance_steer_bumpy`; name it) gets six frames evenly over its
 episode, or, on a terrain with a feature (a curb, an obstacle, stairs),
 over the 1.7 s from 0.2 s before the front hub reaches it (5 stairs take
-about 1.1 s). Prints each episode's outcomes.
+about 1.1 s). `--times` picks the frames' times instead (s); `--speed`
+adds the forward speed to each label. Prints each episode's outcomes.
 """
 
 from __future__ import annotations
@@ -43,7 +45,7 @@ def _label(image: np.ndarray, text: str) -> np.ndarray:
   return np.asarray(img)
 
 
-def strip(task_name: str, seed: int) -> dict:
+def strip(task_name: str, seed: int, at=None, speed=False) -> dict:
   """Writes docs/stunts/<task>.png; returns the episode's outcomes."""
   import imageio  # pylint: disable=import-outside-toplevel
   path, policy = runs.load_policy(f'zoo:{task_name}')
@@ -61,7 +63,9 @@ def strip(task_name: str, seed: int) -> dict:
       ahead.append((t.context.time, t.outcomes.values['feature_distance_m']))
   episode = rollout.run_episode(task, physics, policy, episode_seed,
                                 recorder=grab)
-  if task.spec.phases:
+  if at:
+    times = list(at)
+  elif task.spec.phases:
     searched = [k for k, p in enumerate(task.spec.phases) if p.search]
     in_search = [t for t, n, _ in frames if names.index(n) in searched]
     times = ([in_search[0] - 0.2]
@@ -77,8 +81,10 @@ def strip(task_name: str, seed: int) -> dict:
   for t, n, state in chosen:   # a frame a step was 0.7 s on the bumpy field
     physics.set_state(state)
     physics.forward()
-    images.append(_label(render.frame(physics, WIDTH, HEIGHT),
-                         f't={t:.2f}s {n}'))
+    label = f't={t:.2f}s {n}'
+    if speed:
+      label += f' {physics.forward_speed():+.2f} m/s'
+    images.append(_label(render.frame(physics, WIDTH, HEIGHT), label))
   out = os.path.join(ROOT, 'docs', 'stunts', f'{task_name}.png')
   imageio.imwrite(out, np.concatenate(images, axis=1))
   return dict(task=task_name, png=os.path.relpath(out, ROOT),
@@ -89,13 +95,17 @@ def main(argv=None) -> int:
   parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
   parser.add_argument('tasks', nargs='*')
   parser.add_argument('--seed', type=int, default=0)
+  parser.add_argument('--times', type=lambda v: [float(t) for t in
+                                                 v.split(',')])
+  parser.add_argument('--speed', action='store_true')
   args = parser.parse_args(argv)
   tasks = args.tasks or [
       n for n in runs.zoo_names()
       if OmegaConf.load(os.path.join(os.path.dirname(runs.zoo_path(n)),
                                      'run.yaml')).task.get('phases')]
   for name in tasks:
-    print(json.dumps(strip(name, args.seed), default=float))
+    print(json.dumps(strip(name, args.seed, args.times, args.speed),
+                     default=float))
   return 0
 
 

@@ -2,8 +2,8 @@ seed: 0
 resume: false
 time_limit_s: null
 validation:
-  candidates: 2
-  episodes: 6
+  candidates: 4
+  episodes: 20
 bike:
   name: unicycle
   wheelbase: 0.0
@@ -115,6 +115,8 @@ task:
     speed_noise: 0.0
     roll_noise: 0.01
     roll_rate_noise: 0.05
+    pitch: 0.0857
+    pitch_noise: 0.01
   commands:
     rear_wheel_speed:
       kind: ramp
@@ -145,14 +147,18 @@ algo:
   _target_: bikestunts.framework.search.algorithms.neat_search
   _partial_: true
   pop_size: 90
-  generations: 20
+  generations: 40
   survival_threshold: 0.2
   structural_mutation: true
   patience: null
   freeze: zoo:unicycle
+  initial: null
 evaluator:
-  _target_: bikestunts.framework.search.evaluators.SerialEvaluator
+  _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
+  workers: null
   failed_value: 0.0
+  start_method: spawn
+  chunks_per_worker: 4
 sim:
   timestep: 0.0033333333333333335
   integrator: implicitfast
