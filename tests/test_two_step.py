@@ -217,3 +217,31 @@ def test_a_warm_start_begins_at_the_policy_and_leaves_it_free(tmp_path):
     candidates = search.ask()
     search.tell([float(i) for i in range(len(candidates))])
   assert not any(part.holds(c.genome) for c in search.ask())
+
+
+def test_a_warm_start_of_a_second_step_keeps_its_weights(tmp_path):
+  """algo.initial with algo.freeze: the initial network (a second step's,
+  holding the frozen part) starts as it was, its own connections into the
+  frozen outputs included, and the frozen part stays frozen."""
+  path, _ = first_step_policy(tmp_path)
+  search = second_step_search(path)
+  for _ in range(2):
+    candidates = search.ask()
+    search.tell([float(i) for i in range(len(candidates))])
+  genome = search.best[0].genome
+  # The second step's own connection from roll into rear_accel (output 1).
+  genome.connections.pop((-1, 1), None)
+  genome.add_connection(search.config.genome_config, -1, 1, 0.7, True)
+  second = neat_policy.NeatPolicy(genome, search.config)
+  folder = tmp_path / 'second'
+  folder.mkdir()
+  second.save(str(folder / 'best.policy'))
+  with open(folder / 'run.yaml', 'w') as f:
+    yaml.safe_dump({'task': {'states': STATES, 'actions': ACTIONS}}, f)
+  warm = second_step_search(path, initial=str(folder / 'best.policy'))
+  genome = warm.ask()[0].genome
+  assert warm.frozen.holds(genome)
+  policy = neat_policy.NeatPolicy(genome, warm.config)
+  for obs, _ in obs_pairs(np.random.default_rng(1)):
+    assert policy.act(0.0, obs) == pytest.approx(second.act(0.0, obs),
+                                                 abs=1e-12)

@@ -314,7 +314,8 @@ class NeatSearch(Search):
     self.frozen = frozen
     if frozen is not None:
       frozen_part.reserve_node_keys(frozen, self.config.genome_config)
-      self._impose_frozen(initial=True)
+      # A warm start keeps its own weights into the frozen nodes.
+      self._impose_frozen(initial=initial is None)
     self._add_reporters()
 
   def _start_from(self, initial):
