@@ -245,3 +245,15 @@ def test_a_warm_start_of_a_second_step_keeps_its_weights(tmp_path):
   for obs, _ in obs_pairs(np.random.default_rng(1)):
     assert policy.act(0.0, obs) == pytest.approx(second.act(0.0, obs),
                                                  abs=1e-12)
+
+
+def test_a_warm_start_from_a_policy_the_task_cannot_feed_is_refused(tmp_path):
+  path, _ = first_step_policy(tmp_path)
+  with pytest.raises(config_lib.ConfigError) as e:
+    algorithms.neat_search(len(STATES) - 1, len(ACTIONS), seed=0,
+                           initial=path, state_names=STATES[:-2] + ['yaw'],
+                           action_names=ACTIONS)
+  assert str(e.value).startswith(
+      f"algo.initial={path}: the policy has states ['rear_wheel_speed'] "
+      'that this task lacks')
+  assert 'second step' not in str(e.value)

@@ -512,10 +512,11 @@ def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
   `initial` names a NEAT policy the same way to start from (a warm start:
   the initial population holds it, mutated; nothing stays frozen).
   """
-  frozen, start = (
-      None if source is None else frozen_part.FrozenPart.from_policy(
-          source, state_names, action_names, key=key)
-      for source, key in ((freeze, 'algo.freeze'), (initial, 'algo.initial')))
+  def part(source, key):
+    return None if source is None else frozen_part.FrozenPart.from_policy(
+        source, state_names, action_names, key=key)
+
+  frozen, start = part(freeze, 'algo.freeze'), part(initial, 'algo.initial')
   from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
   config = neat_policy.make_neat_config(
       num_inputs, num_outputs, pop_size=pop_size,

@@ -59,16 +59,15 @@ class FrozenPart:
     Raises:
       ConfigError: if the second step lacks a state or action of the first.
     """
+    owner, hint = (('the first step', ' (the second step adds to the first)')
+                   if key == 'algo.freeze' else ('the policy', ''))
     for kind, first, second in (('states', first_states, states),
                                 ('actions', first_actions, actions)):
       missing = [n for n in first if n not in second]
       if missing:
         raise config_lib.ConfigError(
-            f'{key}={source}: '
-            + ('the first step' if key == 'algo.freeze' else 'the policy')
-            + f' has {kind} {missing} '
-            f'that this task lacks; the task\'s {kind}: {list(second)} '
-            '(the second step adds to the first)')
+            f'{key}={source}: {owner} has {kind} {missing} that this task '
+            f'lacks; the task\'s {kind}: {list(second)}{hint}')
     keys = {-1 - i: -1 - list(states).index(n)
             for i, n in enumerate(first_states)}
     keys.update({j: list(actions).index(n)
