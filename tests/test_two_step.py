@@ -257,3 +257,15 @@ def test_a_warm_start_from_a_policy_the_task_cannot_feed_is_refused(tmp_path):
       f"algo.initial={path}: the policy has states ['rear_wheel_speed'] "
       'that this task lacks')
   assert 'second step' not in str(e.value)
+
+
+def test_a_warm_start_must_hold_the_frozen_part(tmp_path):
+  """algo.initial with algo.freeze: a network without the frozen genes
+  (hidden nodes of its own where the frozen ones go) is refused."""
+  path, _ = first_step_policy(tmp_path)
+  other_dir = tmp_path / 'other'
+  other_dir.mkdir()
+  other, _ = first_step_policy(other_dir, hidden=2)
+  with pytest.raises(config_lib.ConfigError,
+                     match=r'algo.initial=.* does not hold algo.freeze='):
+    second_step_search(path, initial=other)

@@ -27,6 +27,7 @@ import typing
 
 import numpy as np
 
+from bikestunts.framework import config as config_lib
 from bikestunts.framework.search import frozen_part
 
 STATE_VERSION = 1
@@ -517,6 +518,13 @@ def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
         source, state_names, action_names, key=key)
 
   frozen, start = part(freeze, 'algo.freeze'), part(initial, 'algo.initial')
+  if frozen is not None and start is not None and not frozen.within(start):
+    # Both number their hidden nodes from the outputs on: another network
+    # would have its nodes overwritten by the frozen ones.
+    raise config_lib.ConfigError(
+        f'algo.initial={initial} does not hold algo.freeze={freeze}\'s '
+        'network: warm-start a second step from a policy trained with that '
+        'freeze')
   from bikestunts.policies import neat as neat_policy  # pylint: disable=import-outside-toplevel
   config = neat_policy.make_neat_config(
       num_inputs, num_outputs, pop_size=pop_size,

@@ -97,6 +97,12 @@ class FrozenPart:
                            [s.name for s in first.states], first.actions,
                            states, actions, key=key)
 
+  def within(self, other: 'FrozenPart') -> bool:
+    """Whether `other` (in the same task's keys) holds these genes."""
+    return (all(other.nodes.get(k) == g for k, g in self.nodes.items())
+            and all(other.connections.get(k) == g
+                    for k, g in self.connections.items()))
+
   @property
   def next_node_key(self) -> int:
     """The lowest node key above the frozen nodes."""
