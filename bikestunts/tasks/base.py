@@ -38,29 +38,40 @@ _BADQACC, _BADQPOS, _BADQVEL = (int(w) for w in (
     mujoco.mjtWarning.mjWARN_BADQVEL))
 
 
+_roll_of_xmat = numba.njit(cache=True)(physics_lib.roll_of_xmat)
+_pitch_of_xmat = numba.njit(cache=True)(physics_lib.pitch_of_xmat)
+RUNNING, DIVERGED, FALLEN = 0, 1, 2  # what `_step_status` finds
+_NO_GEOMS = np.zeros((0, 2), np.int32)  # contacts the fall check ignores
+
+
+_OTHER, _WORLD, _TIRE = 0, 1, 2  # a geom's kind for the fall check
+
+
 @numba.njit(cache=True)
-def _invalid(qpos, qvel, warnings) -> bool:
-  """A NaN or infinity in the state, or a MuJoCo bad-state warning (one
-  compiled pass instead of three numpy calls, every control step)."""
+def _step_status(qpos, qvel, warnings, xmat, max_roll, max_pitch, geoms,
+                 kind) -> int:
+  """DIVERGED for a NaN or infinity in the state or a MuJoCo bad-state
+  warning; else FALLEN for |roll| or |pitch| past its limit or anything but
+  a tire touching a world (terrain) geom, over the step's (geom1, geom2)
+  contact rows (`kind`: each geom's _WORLD, _TIRE or _OTHER); else RUNNING
+  (one compiled call every control step)."""
   for x in qpos:
     if not math.isfinite(x):
-      return True
+      return DIVERGED
   for x in qvel:
     if not math.isfinite(x):
-      return True
-  return (warnings[_BADQACC] > 0 or warnings[_BADQPOS] > 0
-          or warnings[_BADQVEL] > 0)
-
-
-@numba.njit(cache=True)
-def _ground_touched(geoms, world, tire) -> bool:
-  """Whether anything but a tire touches a world (terrain) geom, over the
-  step's (geom1, geom2) contact rows (compiled: every control step)."""
+      return DIVERGED
+  if (warnings[_BADQACC] > 0 or warnings[_BADQPOS] > 0
+      or warnings[_BADQVEL] > 0):
+    return DIVERGED
+  if (abs(_roll_of_xmat(xmat)) > max_roll
+      or abs(_pitch_of_xmat(xmat)) > max_pitch):
+    return FALLEN
   for k in range(geoms.shape[0]):
-    g1, g2 = geoms[k, 0], geoms[k, 1]
-    if (world[g1] or world[g2]) and not (tire[g1] or tire[g2]):
-      return True
-  return False
+    k1, k2 = kind[geoms[k, 0]], kind[geoms[k, 1]]
+    if (k1 == _WORLD or k2 == _WORLD) and not (k1 == _TIRE or k2 == _TIRE):
+      return FALLEN
+  return RUNNING
 
 
 @dataclasses.dataclass
@@ -487,19 +498,23 @@ class BikeTask(base.Task):
 
   def _bind(self, physics: physics_lib.BikePhysics) -> None:
     """What depends only on the scene: the rider's control layer and the
-    per-geom masks of the fall check (np.isin per step costs ~20 µs)."""
+    per-geom kinds of the fall check (np.isin per step costs ~20 µs)."""
     self.control = rider_control.RiderControl(physics, self.spec.control_dt)
     self.outcomes = outcomes_lib.Outcomes(physics, self.spec.control_dt)
     self._reads_outcomes = bool(self.outcomes_read())
     tires = [physics.model.name2id(P + w + '_tire', 'geom')
              for w in ('rear_wheel', 'front_wheel') if physics.has_joint(w)]
-    self._world_geom = np.asarray(physics.model.geom_bodyid == 0)
-    self._tire_geom = np.zeros(physics.model.ngeom, bool)
-    self._tire_geom[tires] = True
+    self._geom_kind = np.where(physics.model.geom_bodyid == 0, _WORLD,
+                               _OTHER).astype(np.int8)
+    self._geom_kind[tires] = _TIRE
     # Read every control step: the MjData views (its buffers never move) and
     # each action's (apply, low, high - low), by slot.
     data = physics.raw_data
-    self._invalid_args = (data.qpos, data.qvel, physics.warning_counts)
+    term = self.spec.termination
+    self._status_args = (
+        data.qpos, data.qvel, physics.warning_counts,
+        physics._frame_xmat, term.max_roll,  # pylint: disable=protected-access
+        math.inf if term.max_pitch is None else term.max_pitch)
     self._action_maps = [
         (a.apply, a.low, (a.high if a.high is not None
                           else physics.brake_limit('front')) - a.low)
@@ -572,7 +587,8 @@ class BikeTask(base.Task):
     self.steps += 1
     self.context.time = self.steps * self.spec.control_dt
     self._update_commands()
-    if _invalid(*self._invalid_args):
+    status = self._status(physics)
+    if status == DIVERGED:
       self.diverged = True
       return
     values = self._values = self._measure(physics)
@@ -581,7 +597,7 @@ class BikeTask(base.Task):
       sums[name] += abs(values[name])
     for name in self._tracked_commands:
       self._abs_commands[name] += abs(self.context.desired.get(name, 0.0))
-    self.fallen = self._has_fallen(physics, measured=True)
+    self.fallen = status == FALLEN
     if self._measuring_outcomes:
       self.outcomes.update(physics, self.context.time, not self.fallen,
                            physics.contact_geoms(), self.context)
@@ -604,26 +620,16 @@ class BikeTask(base.Task):
     phases_lib.apply_start(self._phases[self.phase], self.targets,
                            self.spec.initial.speed, physics)
 
-  def _has_fallen(self, physics, measured: bool = False) -> bool:
-    """Whether the cycle has fallen.
+  def _status(self, physics) -> int:
+    """RUNNING, DIVERGED or FALLEN (`_step_status`) as the physics is now."""
+    geoms = (physics.contact_geom_array()
+             if self.spec.termination.ground_contact else _NO_GEOMS)
+    return _step_status(*self._status_args, geoms, self._geom_kind)
 
-    Args:
-      physics: The scene's physics.
-      measured: Whether the states were just measured (`after_step`): roll
-        and pitch are then read from them, else from the physics.
-    """
-    term = self.spec.termination
-    values = self._values if measured else {}
-    roll = values.get('roll')
-    if abs(physics.roll() if roll is None else roll) > term.max_roll:
-      return True
-    if term.max_pitch is not None:
-      pitch = values.get('pitch')
-      if abs(physics.pitch() if pitch is None else pitch) > term.max_pitch:
-        return True
-    # Anything but a tire touching a world (terrain) geom is a fall.
-    return bool(term.ground_contact and _ground_touched(
-        physics.contact_geom_array(), self._world_geom, self._tire_geom))
+  def _has_fallen(self, physics) -> bool:
+    """Whether the cycle has fallen (past the roll or pitch limit, or
+    touching the ground with anything but a tire)."""
+    return self._status(physics) == FALLEN
 
   def observation_vector(self) -> np.ndarray:
     """What policies see: the task's states in order, each divided by its

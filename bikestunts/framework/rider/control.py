@@ -56,17 +56,16 @@ class Command:
 
 
 @numba.njit(cache=True)
-def _any_new(counts, before) -> bool:
-  """Whether any warning count grew past `before` (compiled: it runs every
-  control step). A count that fell (the counters were reset) is copied into
-  `before`, so that its next warning counts as new."""
-  new = False
-  for k in range(len(counts)):
-    if counts[k] > before[k]:
-      new = True
-    elif counts[k] < before[k]:
-      before[k] = counts[k]
-  return new
+def _write_targets(ctrl, ids, q, previous, lead_now, lead_prev,
+                   lead: bool) -> None:
+  """ctrl[ids] = q, or with `lead` lead_now q - lead_prev previous
+  (compiled: one call instead of numpy operations and a fancy-index copy,
+  every control step)."""
+  for k in range(q.shape[0]):
+    if lead:
+      ctrl[ids[k]] = lead_now[k] * q[k] - lead_prev[k] * previous[k]
+    else:
+      ctrl[ids[k]] = q[k]
 
 
 class RiderControl:
@@ -130,16 +129,18 @@ class RiderControl:
     # ctrl = q + lead (q - q_prev) / dt = (1 + lead / dt) q - (lead / dt) q_prev
     self._lead_now = 1.0 + self._velocity_lead / control_dt
     self._lead_prev = self._velocity_lead / control_dt
-    ids = self._ctrl_ids
-    self._ctrl = (slice(int(ids[0]), int(ids[0]) + len(ids))
-                  if np.array_equal(ids, np.arange(ids[0], ids[0] + len(ids)))
-                  else ids)  # a slice writes faster than an index array
     # The raw pointers and stepping scheme for advance(), fixed once the
     # model is compiled.
     self._m, self._d = model.ptr, physics.data.ptr
+    # Views of the MjData fields read or written every control step (its
+    # buffers stay put; each attribute access would make a new array).
+    d = self._d
+    self._qpos, self._qvel, self._eq_active = d.qpos, d.qvel, d.eq_active
+    self._ctrl = d.ctrl
     self._plain_step = (not physics.legacy_step or model.opt.integrator
                         == mujoco.mjtIntegrator.mjINT_RK4)
     self._warnings_before = np.array(physics._warnings)  # pylint: disable=protected-access
+    self._warnings_seen = self._warnings_before.tobytes()
     self._previous: Optional[np.ndarray] = None
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
@@ -153,10 +154,11 @@ class RiderControl:
     self._brakes = None
     self._seated = None  # last seat weld state written
     self._warnings_before[:] = self.physics._warnings  # pylint: disable=protected-access
+    self._warnings_seen = self._warnings_before.tobytes()
 
   def driven_wheel_speed(self) -> float:
     """Linear speed of the driven wheel (spin x radius), m/s."""
-    return float(self._d.qvel[self._driven_dof]) * self._driven_radius
+    return float(self._qvel[self._driven_dof]) * self._driven_radius
 
   def crank_target(self, wheel_speed: Optional[float]) -> float:
     """Crank angle target that makes the legs pedal toward `wheel_speed`.
@@ -165,9 +167,8 @@ class RiderControl:
     proportional correction of the speed error) and is kept within
     `max_lead` of the actual crank, so it cannot wind up.
     """
-    d = self._d
-    crank = float(d.qpos[self._crank_qpos])
-    if wheel_speed is None or not d.eq_active[self._chain]:  # chain off
+    crank = float(self._qpos[self._crank_qpos])
+    if wheel_speed is None or not self._eq_active[self._chain]:  # chain off
       self._crank_ref = None  # feet rest on the pedals and follow them
       return crank
     scale = 1.0 / (self._driven_radius * self._ratio)  # m/s -> crank rad/s
@@ -194,12 +195,11 @@ class RiderControl:
         command.handlebar if self.has_handlebar else 0.0,
         self.crank_target(command.wheel_speed), elbow, knee, foot, q,
         self._points)
-    pedalling = self._crank_ref is not None
-    if self._previous is None or not pedalling:
-      self._d.ctrl[self._ctrl] = q
-    else:  # q + lead * (q - previous) / dt
-      self._d.ctrl[self._ctrl] = self._lead_now * q - self._lead_prev * (
-          self._previous)
+    # Pedalling: q + lead * (q - previous) / dt.
+    previous = self._previous
+    lead = previous is not None and self._crank_ref is not None
+    _write_targets(self._ctrl, self._ctrl_ids, q, q if previous is None
+                   else previous, self._lead_now, self._lead_prev, lead)
     self._previous = q
     brakes = (command.front_brake, command.rear_brake)
     if brakes != self._brakes:  # most steps leave them as they are
@@ -208,7 +208,7 @@ class RiderControl:
       physics.set_brake('rear', command.rear_brake)
       self._brakes = brakes
     if command.seated is not None and command.seated != self._seated:
-      self._d.eq_active[self._seat_weld] = command.seated
+      self._eq_active[self._seat_weld] = command.seated
       self._seated = command.seated
 
   def step(self, command: Command) -> None:
@@ -237,12 +237,18 @@ class RiderControl:
       mujoco.mj_step(m, d, self.substeps - 1)
     mujoco.mj_step1(m, d)
     # dm_control's check_invalid_state, without its context manager's cost:
-    # any new MuJoCo warning is an invalid state.
-    warnings, before = physics._warnings, self._warnings_before  # pylint: disable=protected-access
-    if _any_new(warnings, before):
+    # any new MuJoCo warning is an invalid state. The counters' bytes are
+    # compared first (most steps change none); a count that fell (the
+    # counters were reset) is only remembered, so that its next warning
+    # counts as new.
+    warnings = physics._warnings  # pylint: disable=protected-access
+    if warnings.tobytes() != self._warnings_seen:
+      before = self._warnings_before
       new = warnings > before
       before[:] = warnings
-      self._invalid_state(new)
+      self._warnings_seen = before.tobytes()
+      if new.any():
+        self._invalid_state(new)
 
   def _invalid_state(self, new) -> None:
     """Raises PhysicsError for the new warnings, as dm_control does (or logs

@@ -29,6 +29,18 @@ _DOWN = np.array([0.0, 0.0, -1.0])
 free_joint_id = names.free_joint_id
 
 
+# Roll and pitch from a row-major frame xmat (r[i, j] = r[3 i + j]): plain
+# functions, which the task's compiled fall check also compiles.
+def roll_of_xmat(r) -> float:
+  """Roll (lean) angle α of a frame rotation, rad; > 0 leaning right."""
+  return math.atan2(r[7], r[8])
+
+
+def pitch_of_xmat(r) -> float:
+  """Pitch angle β of a frame rotation, rad; > 0 nose up."""
+  return math.asin(min(max(float(r[6]), -1.0), 1.0))
+
+
 class BikePhysics(mjcf.Physics):
   """Physics of a scene holding one cycle (prefix ``bike/``)."""
 
@@ -62,7 +74,8 @@ class BikePhysics(mjcf.Physics):
   def _reload_from_data(self, data, *args, **kwargs):
     super()._reload_from_data(data, *args, **kwargs)
     for cached in ('raw_data', 'warning_counts', '_ix', '_body_ids',  # old
-                   '_contact_view', '_frame_xmat', '_frame_cvel'):
+                   '_contact_view', '_frame_xmat', '_frame_cvel',
+                   '_steer_qpos'):
       self.__dict__.pop(cached, None)
 
   @functools.cached_property
@@ -228,13 +241,11 @@ class BikePhysics(mjcf.Physics):
 
   def roll(self) -> float:
     """Roll (lean) angle α, rad; > 0 leaning right."""
-    r = self._frame_xmat
-    return math.atan2(r[7], r[8])
+    return roll_of_xmat(self._frame_xmat)
 
   def pitch(self) -> float:
     """Pitch angle β, rad; > 0 nose up."""
-    r = self._frame_xmat
-    return math.asin(min(max(float(r[6]), -1.0), 1.0))
+    return pitch_of_xmat(self._frame_xmat)
 
   def yaw(self) -> float:
     """Heading γ, rad; > 0 turned left of +x."""
@@ -272,9 +283,16 @@ class BikePhysics(mjcf.Physics):
   # ---- joints --------------------------------------------------------------
   def steer_angle(self) -> float:
     """Handlebar angle θ, rad; > 0 turns left (0 for a unicycle)."""
+    steer = self._steer_qpos
+    return 0.0 if steer is None else float(steer[0])
+
+  @functools.cached_property
+  def _steer_qpos(self) -> Optional[np.ndarray]:
+    """A view of the steer hinge's qpos (None for a unicycle)."""
     if not self.has_joint('steer'):
-      return 0.0
-    return float(self.raw_data.qpos[self._ix['qpos']['steer']])
+      return None
+    i = self._ix['qpos']['steer']
+    return self.raw_data.qpos[i:i + 1]
 
   def steer_rate(self) -> float:
     """Handlebar angular velocity, rad/s."""
