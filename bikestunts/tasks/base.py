@@ -332,10 +332,10 @@ class BikeTask(base.Task):
                          for n, v in dict(p.hold).items()]
                         for p in self._phases]
     # Step-reward terms: the task's, and each phase's own (labelled
-    # '<phase>/<label>'); _phase_terms[i] is (indices into _terms, terms) of
-    # phase i (one entry, the task's terms, without phases).
+    # '<phase>/<label>'); _phase_terms[i] lists (index into _terms, term
+    # function) of phase i (one entry, the task's terms, without phases).
     self._terms = rewards_lib.parse(spec.reward, spec.name)
-    shared = (list(range(len(self._terms))), [t.fn for t in self._terms])
+    shared = list(enumerate(t.fn for t in self._terms))
     self._phase_terms = [shared] if not self._phases else []
     for p in self._phases:
       if p.reward is None:
@@ -345,8 +345,7 @@ class BikeTask(base.Task):
              rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')]
       start = len(self._terms)
       self._terms += own
-      self._phase_terms.append((list(range(start, len(self._terms))),
-                                [t.fn for t in own]))
+      self._phase_terms.append(list(enumerate((t.fn for t in own), start)))
     self._final = list(spec.final_reward)
     tracked = list(spec.states) + [n for t in self._terms for n in t.states]
     tracked += phases_lib.states_of(self._phases)
@@ -657,9 +656,8 @@ class BikeTask(base.Task):
       self._scored_step = self.steps
       reward = 0.0
       if not self.fallen:
-        index, terms = self._phase_terms[self.phase]
         values, dt, sums = self._values, self.spec.control_dt, self._term_sums
-        for k, term in zip(index, terms):
+        for k, term in self._phase_terms[self.phase]:
           r = term(values, dt)
           sums[k] += r
           reward += r
