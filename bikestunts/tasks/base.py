@@ -41,10 +41,8 @@ _BADQACC, _BADQPOS, _BADQVEL = (int(w) for w in (
 _roll_of_xmat = numba.njit(cache=True)(physics_lib.roll_of_xmat)
 _pitch_of_xmat = numba.njit(cache=True)(physics_lib.pitch_of_xmat)
 RUNNING, DIVERGED, FALLEN = 0, 1, 2  # what `_step_status` finds
-_NO_GEOMS = np.zeros((0, 2), np.int32)  # contacts the fall check ignores
-
-
 _OTHER, _WORLD, _TIRE = 0, 1, 2  # a geom's kind for the fall check
+_NO_GEOMS = np.zeros((0, 2), np.int32)  # contacts the fall check ignores
 
 
 @numba.njit(cache=True)
