@@ -78,7 +78,11 @@ STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx', 'endo_lift_recover',
 def test_retraining_with_the_zoo_command_reproduces_the_policy(name, tmp_path):
   """The COMMAND in the zoo, run from another folder (hydra.run.dir only
   moves the outputs), trains the very policy the zoo ships: same seed, same
-  result (about 1.5 and 2 min on 2 cores)."""
+  result (about 1.5 and 2 min on 2 cores). On a CPU other than the zoo's,
+  MuJoCo's floating point rounds differently and the search takes another
+  path (found on 2026-12-17: an AMD EPYC retrains none of these byte for
+  byte, at any commit); there the retrained policy must still perform the
+  stunt, as the zoo check asks of the shipped one."""
   import shlex  # pylint: disable=import-outside-toplevel
   import subprocess  # pylint: disable=import-outside-toplevel
   import sys  # pylint: disable=import-outside-toplevel
@@ -90,7 +94,16 @@ def test_retraining_with_the_zoo_command_reproduces_the_policy(name, tmp_path):
   with open(os.path.join(folder, 'best.policy'), 'rb') as f:
     shipped = f.read()
   with open(tmp_path / 'run' / 'best.policy', 'rb') as f:
-    assert f.read() == shipped
+    retrained = f.read()
   result = json.load(open(tmp_path / 'run' / 'result.json'))
   zoo_result = json.load(open(os.path.join(folder, 'result.json')))
-  assert result['best_value'] == zoo_result['best_value']
+  if retrained == shipped:
+    assert result['best_value'] == zoo_result['best_value']
+    return
+  episodes, share = CHECKS[name]
+  path, policy = runs.load_policy(str(tmp_path / 'run' / 'best.policy'))
+  cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
+  scored = evaluate.evaluate(cfg, policy, episodes, seed=5,
+                             evaluator=evaluators.SerialEvaluator())
+  assert scored['failures'] == 0
+  assert scored['success_rate'] >= share, scored
