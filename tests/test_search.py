@@ -15,6 +15,7 @@ import numpy as np
 import omegaconf
 import pytest
 
+from bikestunts.framework import config as config_lib
 from bikestunts.framework.search import checkpoint
 from bikestunts.framework.search import evaluators
 from bikestunts.framework.search import algorithms as search
@@ -502,3 +503,50 @@ def test_workers_leave_with_their_killed_parent():
   proc.wait()
   readable, _, _ = select.select([proc.stdout], [], [], 10)
   assert readable and proc.stdout.read() == ''  # EOF: no worker holds it
+
+
+def _linear_policy_file(tmp_path, states, actions, seed=0):
+  """A linear policy with random weights and its run.yaml."""
+  import yaml  # pylint: disable=import-outside-toplevel
+  from bikestunts import policies  # pylint: disable=import-outside-toplevel
+  rng = np.random.default_rng(seed)
+  policy = policies.LinearPolicy(len(states), len(actions),
+                                 rng.normal(size=(len(actions), len(states))),
+                                 rng.normal(size=len(actions)))
+  policy.save(str(tmp_path / 'best.policy'))
+  with open(tmp_path / 'run.yaml', 'w') as f:
+    yaml.safe_dump({'task': {'states': states, 'actions': actions}}, f)
+  return str(tmp_path / 'best.policy'), policy
+
+
+def test_a_cma_warm_start_centres_the_search_on_the_policy(tmp_path):
+  states, actions = ['roll', 'roll_rate', 'pitch'], ['rear_accel']
+  path, policy = _linear_policy_file(tmp_path, states, actions)
+  s = search.cma_search(np.zeros(4), 0.01, seed=0, pop_size=200,
+                        initial=path, family='linear', state_names=states,
+                        action_names=actions)
+  np.testing.assert_array_equal(s.es.mean, policy.get_params())
+  spread = np.array(s.ask()) - policy.get_params()
+  assert np.abs(spread.mean(axis=0)).max() < 0.003
+  assert 0.005 < spread.std() < 0.02
+  cold = search.cma_search(np.zeros(4), 0.01, seed=0, pop_size=6)
+  np.testing.assert_array_equal(cold.es.mean, np.zeros(4))
+
+
+def test_a_cma_warm_start_from_another_task_or_family_is_refused(tmp_path):
+  states, actions = ['roll', 'roll_rate', 'pitch'], ['rear_accel']
+  path, _ = _linear_policy_file(tmp_path, states, actions)
+  with pytest.raises(config_lib.ConfigError) as e:
+    search.cma_search(np.zeros(4), 0.1, seed=0, initial=path,
+                      family='linear', state_names=['roll', 'pitch', 'yaw'],
+                      action_names=actions)
+  assert str(e.value) == (
+      f"algo.initial={path}: trained on states ['roll', 'roll_rate', "
+      "'pitch'] and actions ['rear_accel']; this task has ['roll', 'pitch', "
+      "'yaw'] and ['rear_accel']")
+  with pytest.raises(config_lib.ConfigError,
+                     match=r'a linear policy with 4 parameters; this run '
+                     r'searches a spline policy with 8'):
+    search.cma_search(np.zeros(8), 0.1, seed=0, initial=path,
+                      family='spline', state_names=states,
+                      action_names=actions)

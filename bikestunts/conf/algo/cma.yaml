@@ -12,10 +12,11 @@ defaults:
   - override /policy@_global_.policy: linear
 
 name: cma              # run-directory label
-_target_: bikestunts.framework.search.algorithms.CmaSearch
+_target_: bikestunts.framework.search.algorithms.cma_search
 _partial_: true
 pop_size: 90
 generations: 50
 sigma0: 0.5
 patience: 3              # stop after 3 generations without a new best (paper §5.2.3)
 bounds: null
+initial: null           # a policy file or zoo:<task> to start from (warm start)

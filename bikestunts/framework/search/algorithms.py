@@ -499,6 +499,42 @@ class CmaSearch(Search):
     self.random_state = self.es.opts['randn'].__self__
 
 
+def cma_search(x0, sigma0, seed, initial=None, family=None, state_names=(),
+               action_names=(), **kwargs):
+  """Builds a CmaSearch from algo/cma.yaml fields (Hydra `_partial_`).
+
+  `initial` names a policy file with its run.yaml (or `zoo:<task>`) of this
+  run's policy `family`, size, states and actions: its parameters are the
+  initial mean instead of `x0` (a warm start, e.g. to refine a policy on
+  more episodes a candidate). The app supplies `family` and the task's
+  `state_names` and `action_names` to check it against.
+  """
+  if initial is not None:
+    x0 = _initial_params(initial, len(x0), family, state_names, action_names)
+  return CmaSearch(x0, sigma0, seed, **kwargs)
+
+
+def _initial_params(source, size, family, state_names, action_names):
+  """The parameter vector of the policy `source` names (`cma_search`)."""
+  from bikestunts.tasks import phases  # pylint: disable=import-outside-toplevel
+  start = phases.load_frozen(source)
+  states = [s.name for s in start.states]
+  if states != list(state_names) or list(start.actions) != list(action_names):
+    raise config_lib.ConfigError(
+        f'algo.initial={source}: trained on states {states} and actions '
+        f'{list(start.actions)}; this task has {list(state_names)} and '
+        f'{list(action_names)}')
+  got = getattr(start.policy, 'family', type(start.policy).__name__)
+  theta = (np.asarray(start.policy.get_params(), dtype=float)
+           if hasattr(start.policy, 'get_params') else np.zeros(0))
+  if got != family or theta.shape != (size,):
+    raise config_lib.ConfigError(
+        f'algo.initial={source}: a {got} policy with {theta.size} '
+        f'parameters; this run searches a {family} policy with {size}: '
+        'start from a policy of the same family and size')
+  return theta
+
+
 def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
                 survival_threshold=0.2, structural_mutation=True,
                 patience=None, reporters=(), genome_params=None, freeze=None,

@@ -25,7 +25,7 @@ ConfigError = config_lib.ConfigError
 # Arguments the apps pass to the algo's and evaluator's targets themselves.
 _SUPPLIED = ('num_inputs', 'num_outputs', 'x0', 'seed', 'reporters',
              'genome_params', 'state_names', 'action_names', 'env_cfg',
-             'hidden')
+             'hidden', 'family')
 _META = ('_target_', '_partial_', 'name')
 
 

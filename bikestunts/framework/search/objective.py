@@ -127,7 +127,12 @@ def make_search(cfg, num_obs: int, num_actions: int):
                                  num_obs=num_obs, num_actions=num_actions)
   else:
     factory = _factory(json.dumps(policy_cfg), num_obs, num_actions)
-    search = make(x0=factory.initial_theta, seed=cfg.seed)
+    start = {}
+    if 'initial' in algo:  # a warm start, checked against the task
+      start = dict(family=policy_cfg['family'],
+                   state_names=list(plain['task']['states']),
+                   action_names=list(plain['task']['actions']))
+    search = make(x0=factory.initial_theta, seed=cfg.seed, **start)
     objective = EpisodeObjective(scene_cfg, policy_cfg['family'],
                                  policy_cfg=policy_cfg, num_obs=num_obs,
                                  num_actions=num_actions)
