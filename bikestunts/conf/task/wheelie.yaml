@@ -24,11 +24,14 @@ task:
   # pitch takes a steady acceleration (1.35 m/s^2 at the earlier 0.35 rad),
   # and the wheel-speed target's 12 m/s bound ends every wheelie within
   # about 7 s. The speed term pays for keeping the speed, so that the
-  # search finds the pitch that holds it (docs/stunts.md, wheelie).
+  # search finds the pitch that holds it. The roll term pays for lateral
+  # balance before a fall: without it the roll drifts to the limit in
+  # about a third of the episodes (docs/stunts.md, wheelie).
   reward:
     - {term: upright}
     - {term: inverse, state: pitch_error, weight: 0.5, eps: 0.1}  # 5 a step at the pitch, 1.1 with the front down
     - {term: inverse, state: rear_wheel_speed_error, weight: 1.0, eps: 0.5}
+    - {term: inverse, state: roll, weight: 0.5, eps: 0.1}  # 5 a step upright, 1.25 at 0.3 rad
   initial: {speed: 3.0, speed_noise: 0.3, roll_noise: 0.02, roll_rate_noise: 0.2}
   horizon: 1200          # 12 s: the lift, then 10 s up
   commands:

@@ -3,7 +3,7 @@ resume: false
 time_limit_s: null
 validation:
   candidates: 2
-  episodes: 6
+  episodes: 20
 bike:
   name: bmx
   wheelbase: 0.99
@@ -117,6 +117,10 @@ task:
     state: rear_wheel_speed_error
     weight: 1.0
     eps: 0.5
+  - term: inverse
+    state: roll
+    weight: 0.5
+    eps: 0.1
   horizon: 1200
   control_dt: 0.01
   episodes: 3
@@ -145,13 +149,14 @@ policy:
   family: linear
 algo:
   name: cma
-  _target_: bikestunts.framework.search.algorithms.CmaSearch
+  _target_: bikestunts.framework.search.algorithms.cma_search
   _partial_: true
   pop_size: 32
   generations: 60
   sigma0: 0.5
   patience: null
   bounds: null
+  initial: null
 evaluator:
   _target_: bikestunts.framework.search.evaluators.ProcessEvaluator
   workers: null
