@@ -68,9 +68,10 @@ def test_eval_scores_a_zoo_policy_by_name(capsys):
   assert line['policy'] == runs.zoo_path('balance_steer')
 
 
-# CMA, in minutes; endo_lift_recover is NEAT, about 4 min.
-STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx', 'endo_lift_recover',
-          'endo_lift_high')
+# CMA, in minutes. endo_lift_recover (NEAT, 4-9 min) is left out to keep
+# the suite within CI's 30 minutes; NEAT's same-seed-same-result is tested
+# in test_train.py (serial against workers, resume).
+STUNTS = ('curb', 'endo_lift', 'bunny_hop', 'curb_bmx', 'endo_lift_high')
 
 
 @pytest.mark.slow
