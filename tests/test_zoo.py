@@ -41,15 +41,20 @@ def test_every_zoo_entry_is_checked_and_complete():
     assert result['task'] == name
 
 
-@pytest.mark.parametrize('name', sorted(CHECKS))
-def test_zoo_policy_performs_its_task(name):
+def assert_performs(name, policy_ref):
+  """The policy (with its run.yaml) meets zoo task `name`'s check."""
   episodes, share = CHECKS[name]
-  path, policy = runs.load_policy(f'zoo:{name}')
+  path, policy = runs.load_policy(policy_ref)
   cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
   result = evaluate.evaluate(cfg, policy, episodes, seed=5,
                              evaluator=evaluators.SerialEvaluator())
   assert result['failures'] == 0
   assert result['success_rate'] >= share, result
+
+
+@pytest.mark.parametrize('name', sorted(CHECKS))
+def test_zoo_policy_performs_its_task(name):
+  assert_performs(name, f'zoo:{name}')
 
 
 def test_unknown_zoo_name_lists_the_zoo(capsys):
@@ -101,10 +106,4 @@ def test_retraining_with_the_zoo_command_reproduces_the_policy(name, tmp_path):
   if retrained == shipped:
     assert result['best_value'] == zoo_result['best_value']
     return
-  episodes, share = CHECKS[name]
-  path, policy = runs.load_policy(str(tmp_path / 'run' / 'best.policy'))
-  cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
-  scored = evaluate.evaluate(cfg, policy, episodes, seed=5,
-                             evaluator=evaluators.SerialEvaluator())
-  assert scored['failures'] == 0
-  assert scored['success_rate'] >= share, scored
+  assert_performs(name, str(tmp_path / 'run' / 'best.policy'))
