@@ -550,3 +550,25 @@ def test_a_cma_warm_start_from_another_task_or_family_is_refused(tmp_path):
     search.cma_search(np.zeros(8), 0.1, seed=0, initial=path,
                       family='spline', state_names=states,
                       action_names=actions)
+
+
+def test_train_config_warm_starts_cma_from_a_zoo_policy():
+  """`algo.initial` through the composed train config: make_search hands
+  the task's family, states and actions to the check (no simulation)."""
+  from hydra import compose, initialize_config_module  # pylint: disable=import-outside-toplevel
+  from bikestunts import policies  # pylint: disable=import-outside-toplevel
+  from bikestunts.framework.search import objective  # pylint: disable=import-outside-toplevel
+  from bikestunts.policies import zoo  # pylint: disable=import-outside-toplevel
+  with initialize_config_module(config_module='bikestunts.conf',
+                                version_base=None):
+    cfg = compose('train', ['task=wheelie', 'algo=cma',
+                            'algo.initial=zoo:wheelie'])
+    other = compose('train', ['task=balance_steer', 'algo=cma',
+                              'algo.initial=zoo:wheelie'])
+  s, _ = objective.make_search(cfg, 8, 2)
+  np.testing.assert_array_equal(
+      s.es.mean, policies.load(zoo.path('wheelie')).get_params())
+  with pytest.raises(config_lib.ConfigError,
+                     match=r"algo.initial=zoo:wheelie: trained on states "
+                     r"\['roll', .*; this task has \['handlebar'"):
+    objective.make_search(other, 4, 1)
