@@ -1,7 +1,7 @@
 """Regenerates the stills of docs/stunts.md from the zoo policies.
 
     MUJOCO_GL=egl .venv/bin/python tools/stunt_stills.py [task ...] [--seed N]
-        [--times T1,T2,...] [--speed]
+        [--times T1,T2,...] [--speed] [--out DIR]
 
 For each zoo task (default: every one with phases), runs one fresh episode
 (seed `--seed`, drawn as bikestunts-eval draws its first episode) through
@@ -13,7 +13,8 @@ after it, each labelled with its time and phase. A task without phases
 episode, or, on a terrain with a feature (a curb, an obstacle, stairs),
 over the 1.7 s from 0.2 s before the front hub reaches it (5 stairs take
 about 1.1 s). `--times` picks the frames' times instead (s); `--speed`
-adds the forward speed to each label. Prints each episode's outcomes.
+adds the forward speed to each label; `--out` writes the strips to another
+folder than docs/stunts. Prints each episode's outcomes.
 """
 
 from __future__ import annotations
@@ -45,8 +46,9 @@ def _label(image: np.ndarray, text: str) -> np.ndarray:
   return np.asarray(img)
 
 
-def strip(task_name: str, seed: int, at=None, speed=False) -> dict:
-  """Writes docs/stunts/<task>.png; returns the episode's outcomes."""
+def strip(task_name: str, seed: int, at=None, speed=False,
+          out_dir: str = os.path.join(ROOT, 'docs', 'stunts')) -> dict:
+  """Writes <out_dir>/<task>.png; returns the episode's outcomes."""
   import imageio  # pylint: disable=import-outside-toplevel
   path, policy = runs.load_policy(f'zoo:{task_name}')
   cfg = OmegaConf.to_container(runs.run_config(path), resolve=True)
@@ -85,9 +87,9 @@ def strip(task_name: str, seed: int, at=None, speed=False) -> dict:
     if speed:
       label += f' {physics.forward_speed():+.2f} m/s'
     images.append(_label(render.frame(physics, WIDTH, HEIGHT), label))
-  out = os.path.join(ROOT, 'docs', 'stunts', f'{task_name}.png')
+  out = os.path.join(out_dir, f'{task_name}.png')
   imageio.imwrite(out, np.concatenate(images, axis=1))
-  return dict(task=task_name, png=os.path.relpath(out, ROOT),
+  return dict(task=task_name, png=out,
               success=episode.success, **episode.outcomes)
 
 
@@ -98,13 +100,14 @@ def main(argv=None) -> int:
   parser.add_argument('--times', type=lambda v: [float(t) for t in
                                                  v.split(',')])
   parser.add_argument('--speed', action='store_true')
+  parser.add_argument('--out', default=os.path.join(ROOT, 'docs', 'stunts'))
   args = parser.parse_args(argv)
   tasks = args.tasks or [
       n for n in runs.zoo_names()
       if OmegaConf.load(os.path.join(os.path.dirname(runs.zoo_path(n)),
                                      'run.yaml')).task.get('phases')]
   for name in tasks:
-    print(json.dumps(strip(name, args.seed, args.times, args.speed),
+    print(json.dumps(strip(name, args.seed, args.times, args.speed, args.out),
                      default=float))
   return 0
 
