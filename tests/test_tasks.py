@@ -42,6 +42,13 @@ TABLE_3 = {
                   'rear_wheel_speed', 'rear_wheel_speed_error',
                   'torso_transverse'], ['rear_accel', 'torso_transverse_rate']),
 }
+# Where a task's searched policy departs from Table 3, and why (docs/stunts.md).
+DEPARTURES = {
+    # The spline drives brake and pelvis (with a sideways pelvis shift);
+    # frozen feedback controllers on roll and yaw rate steer in every phase.
+    'pivot': (['time'], ['front_brake', 'pelvis_up_target',
+                         'pelvis_forward_target', 'pelvis_left_target']),
+}
 TASKS = config_lib.config_names('task')
 
 
@@ -83,7 +90,7 @@ def test_a_task_must_set_what_task_base_leaves_unset(key):
 @pytest.mark.parametrize('name', sorted(TABLE_3))
 def test_specs_match_table_3(name):
   task, physics = rollout.build(_cfg(f'task={name}'))
-  states, actions = TABLE_3[name]
+  states, actions = DEPARTURES.get(name, TABLE_3[name])
   assert list(task.spec.states) == states
   assert list(task.spec.actions) == actions
   assert task.action_spec(physics).shape == (len(actions),)

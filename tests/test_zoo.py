@@ -65,6 +65,24 @@ def test_unknown_zoo_name_lists_the_zoo(capsys):
   assert "policy=zoo:nosuch: no such zoo policy; valid: ['zoo:" in err, err
 
 
+def test_zoo_parts_are_frozen_controllers_by_name():
+  # zoo:<folder>/<part>: a hand-made controller a stunt's phases use frozen.
+  from bikestunts.framework.config import ConfigError  # pylint: disable=import-outside-toplevel
+  from bikestunts.policies import zoo  # pylint: disable=import-outside-toplevel
+  from bikestunts.tasks import phases  # pylint: disable=import-outside-toplevel
+  assert zoo.parts('pivot_parts') == ['approach', 'brake', 'land', 'lean',
+                                      'pivot', 'spin', 'turn']
+  frozen = phases.load_frozen('zoo:pivot_parts/brake')
+  assert [s.name for s in frozen.states] == [
+      'handlebar', 'roll', 'roll_rate', 'yaw_rate', 'pitch', 'pitch_rate']
+  assert frozen.actions == ('steer_rate', 'front_brake', 'pelvis_left_target',
+                            'pelvis_forward_target')
+  assert 'pivot_parts' not in zoo.names()   # a folder of parts, not a task
+  with pytest.raises(ConfigError, match=r"no such zoo part; valid: "
+                     r"\['zoo:pivot_parts/approach'"):
+    zoo.path('pivot_parts/nosuch')
+
+
 def test_eval_scores_a_zoo_policy_by_name(capsys):
   assert evaluate.main(['policy=zoo:balance_steer', 'episodes=2',
                         'workers=1', 'seed=3']) == 0

@@ -3,7 +3,10 @@
 `bikestunts/zoo/<task>/` holds `best.policy`, the `run.yaml` it was trained
 with and `COMMAND`, the command that trained it. `zoo:<task>` names one
 wherever a policy file is expected (`bikestunts-eval policy=zoo:curb`, a
-task phase's `frozen: [zoo:balance_steer]`).
+task phase's `frozen: [zoo:balance_steer]`). `zoo:<folder>/<part>` names
+a hand-made controller that a stunt's phases use frozen,
+`bikestunts/zoo/<folder>/<part>/` (its `best.policy` and a `run.yaml`
+giving its states and actions; e.g. `zoo:pivot_parts/approach`).
 """
 
 from __future__ import annotations
@@ -25,12 +28,28 @@ def names() -> list:
                 if os.path.isfile(os.path.join(ZOO_DIR, n, 'best.policy')))
 
 
+def parts(folder: str) -> list:
+  """The hand-made controllers in bikestunts/zoo/<folder>/ (by part)."""
+  root = os.path.join(ZOO_DIR, folder)
+  if not os.path.isdir(root):
+    return []
+  return sorted(n for n in os.listdir(root)
+                if os.path.isfile(os.path.join(root, n, 'best.policy')))
+
+
 def path(name: str) -> str:
-  """The zoo policy of task `name`.
+  """The zoo policy of task `name`, or of the part `<folder>/<part>`.
 
   Raises:
-    ConfigError: naming the zoo's policies if there is none of that name.
+    ConfigError: naming the zoo's policies (or the folder's parts) if
+      there is none of that name.
   """
+  if '/' in name:
+    folder, _, part = name.partition('/')
+    if part not in parts(folder):
+      raise ConfigError(f'policy=zoo:{name}: no such zoo part; valid: '
+                        f'{[f"{PREFIX}{folder}/{n}" for n in parts(folder)]}')
+    return os.path.join(ZOO_DIR, folder, part, 'best.policy')
   if name not in names():
     raise ConfigError(f'policy=zoo:{name}: no such zoo policy; valid: '
                       f'{[PREFIX + n for n in names()]}')

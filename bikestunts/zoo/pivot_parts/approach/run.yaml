@@ -1,0 +1,9 @@
+task:
+  actions:
+  - steer_rate
+  name: pivot_hand_approach
+  states:
+  - handlebar
+  - roll
+  - roll_rate
+  - yaw_rate

@@ -1,0 +1,14 @@
+task:
+  actions:
+  - steer_rate
+  - front_brake
+  - pelvis_left_target
+  - pelvis_forward_target
+  name: pivot3_init
+  states:
+  - handlebar
+  - roll
+  - roll_rate
+  - yaw_rate
+  - pitch
+  - pitch_rate
