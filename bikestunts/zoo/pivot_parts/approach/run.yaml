@@ -1,7 +1,7 @@
 task:
   actions:
   - steer_rate
-  name: pivot_hand_approach
+  name: pivot_parts/approach
   states:
   - handlebar
   - roll

@@ -4,7 +4,7 @@ task:
   - front_brake
   - pelvis_left_target
   - pelvis_forward_target
-  name: pivot3_init
+  name: pivot_parts/brake
   states:
   - handlebar
   - roll

@@ -1,7 +1,7 @@
 task:
   actions:
   - steer_rate
-  name: pivot_hand_land
+  name: pivot_parts/land
   states:
   - handlebar
   - roll

@@ -1,7 +1,7 @@
 task:
   actions:
   - steer_rate
-  name: pivot_hand_lean
+  name: pivot_parts/lean
   states:
   - handlebar
   - roll

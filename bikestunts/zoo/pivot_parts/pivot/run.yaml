@@ -1,7 +1,7 @@
 task:
   actions:
   - steer_rate
-  name: pivot_hand_pivot
+  name: pivot_parts/pivot
   states:
   - handlebar
   - roll

@@ -1,7 +1,7 @@
 task:
   actions:
   - steer_rate
-  name: pivot_hand_spin
+  name: pivot_parts/spin
   states:
   - handlebar
   - roll
