@@ -1,16 +1,17 @@
 # @package _global_
 # pivot with CMA over the pivot phase's spline (4 knots per action over
 # 0.3 s), refined from zoo:pivot_parts/turn (an earlier CMA search's spline,
-# docs/stunts.md): 16 candidates x 6 episodes, 20 generations, all of them
-# run; each generation's best two re-scored on 12 fixed validation episodes.
+# docs/stunts.md), sigma 0.05: 16 candidates x 6 episodes, 20 generations,
+# all of them run; each generation's best two re-scored on 20 fixed
+# validation episodes.
 policy:
   horizon: 0.3
 validation:
   candidates: 2
-  episodes: 12
+  episodes: 20
 algo:
   initial: zoo:pivot_parts/turn
-  sigma0: 0.1
+  sigma0: 0.05
   pop_size: 16
   generations: 20
   patience: null
