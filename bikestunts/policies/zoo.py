@@ -4,7 +4,8 @@
 with and `COMMAND`, the command that trained it. `zoo:<task>` names one
 wherever a policy file is expected (`bikestunts-eval policy=zoo:curb`, a
 task phase's `frozen: [zoo:balance_steer]`). `zoo:<folder>/<part>` names
-a hand-made controller that a stunt's phases use frozen,
+a part that a stunt's phases run frozen or its search starts from (not a
+task of its own),
 `bikestunts/zoo/<folder>/<part>/` (its `best.policy` and a `run.yaml`
 giving its states and actions; e.g. `zoo:pivot_parts/approach`).
 """
@@ -29,7 +30,7 @@ def names() -> list:
 
 
 def parts(folder: str) -> list:
-  """The hand-made controllers in bikestunts/zoo/<folder>/ (by part)."""
+  """The parts in bikestunts/zoo/<folder>/ (`zoo:<folder>/<part>`)."""
   root = os.path.join(ZOO_DIR, folder)
   if not os.path.isdir(root):
     return []
