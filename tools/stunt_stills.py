@@ -34,6 +34,7 @@ from bikestunts.tasks import rollout
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FRAMES, WIDTH, HEIGHT = 6, 320, 240
+STILLS = os.path.join(ROOT, 'docs', 'stunts')   # where docs/stunts.md looks
 
 
 def _label(image: np.ndarray, text: str) -> np.ndarray:
@@ -47,7 +48,7 @@ def _label(image: np.ndarray, text: str) -> np.ndarray:
 
 
 def strip(task_name: str, seed: int, at=None, speed=False,
-          out_dir: str = os.path.join(ROOT, 'docs', 'stunts')) -> dict:
+          out_dir: str = STILLS) -> dict:
   """Writes <out_dir>/<task>.png; returns the episode's outcomes."""
   import imageio  # pylint: disable=import-outside-toplevel
   path, policy = runs.load_policy(f'zoo:{task_name}')
@@ -100,7 +101,7 @@ def main(argv=None) -> int:
   parser.add_argument('--times', type=lambda v: [float(t) for t in
                                                  v.split(',')])
   parser.add_argument('--speed', action='store_true')
-  parser.add_argument('--out', default=os.path.join(ROOT, 'docs', 'stunts'))
+  parser.add_argument('--out', default=STILLS)
   args = parser.parse_args(argv)
   tasks = args.tasks or [
       n for n in runs.zoo_names()
