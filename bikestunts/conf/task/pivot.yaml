@@ -8,8 +8,9 @@
 # steer in every phase; the phases' rear wheel-speed targets were found by
 # grids (docs/stunts.md, pivot). The paper's R_t1 = γ̇Δt while the rear is up
 # did not turn (docs/stunts.md): the reward is paid at the end, up to 4 for
-# the turn on the front wheel (0.0222 a degree) and up to 2 for the time
-# upright after landing.
+# the turn on the front wheel (0.0222 a degree), up to 4 for the time
+# upright after landing (2 s), and 4 more for each of the two thresholds of
+# the success rule.
 #   bikestunts-train task=pivot algo=cma policy=spline
 defaults:
   - /task_base
@@ -30,6 +31,11 @@ task:
   final_reward:
     - {outcome: rear_up_turn_deg, scale: 0.0222, cap: 180}
     - {outcome: after_landing_s, cap: 2.0, scale: 2.0}
+    # and 4 each for the success rule's two thresholds (ramps 5 deg and
+    # 0.1 s wide), so that the value ranks candidates by their success:
+    # without them a 149 deg turn scores 98% of a 150 deg one
+    - {outcome: rear_up_turn_deg, offset: 145.0, cap: 5.0, scale: 0.8}
+    - {outcome: after_landing_s, offset: 1.9, cap: 0.1, scale: 40.0}
   phases:
     - name: approach          # ride straight, standing
       search: false

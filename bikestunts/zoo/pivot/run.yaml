@@ -3,7 +3,7 @@ resume: false
 time_limit_s: null
 validation:
   candidates: 2
-  episodes: 20
+  episodes: 100
 bike:
   name: bmx
   wheelbase: 0.99
@@ -125,6 +125,14 @@ task:
   - outcome: after_landing_s
     cap: 2.0
     scale: 2.0
+  - outcome: rear_up_turn_deg
+    offset: 145.0
+    cap: 5.0
+    scale: 0.8
+  - outcome: after_landing_s
+    offset: 1.9
+    cap: 0.1
+    scale: 40.0
   phases:
   - name: approach
     search: false
@@ -229,7 +237,7 @@ algo:
   _partial_: true
   pop_size: 16
   generations: 20
-  sigma0: 0.02
+  sigma0: 0.01
   patience: null
   bounds: null
   initial: zoo:pivot_parts/turn
