@@ -32,6 +32,8 @@ TABLE_3 = {
                 ['rear_accel', 'torso_coronal_rate']),
     'endo_balance': (['handlebar', 'roll', 'roll_rate', 'pitch', 'pitch_rate',
                       'pitch_error'], ['steer_rate', 'front_brake']),
+    'endo': (['handlebar', 'roll', 'roll_rate', 'pitch', 'pitch_rate',
+              'pitch_error'], ['steer_rate', 'front_brake']),  # the same row
     'back_hop': (['roll', 'roll_rate', 'pitch', 'pitch_rate', 'pitch_error',
                   'pelvis_forward', 'pelvis_left', 'pelvis_up'],
                  ['pelvis_forward_rate', 'pelvis_left_rate',
@@ -48,6 +50,12 @@ DEPARTURES = {
     # frozen feedback controllers on roll and yaw rate steer in every phase.
     'pivot': (['time'], ['front_brake', 'pelvis_up_target',
                          'pelvis_forward_target', 'pelvis_left_target']),
+    # The wheelie's lateral lever (the torso's coronal lean) and the front
+    # wheel's speed: steering alone did not hold the roll on the front wheel.
+    'endo': (['handlebar', 'roll', 'roll_rate', 'pitch', 'pitch_rate',
+              'pitch_error', 'front_wheel_speed', 'torso_coronal',
+              'torso_coronal_rate'],
+             ['steer_rate', 'front_brake', 'torso_coronal_rate']),
 }
 TASKS = config_lib.config_names('task')
 

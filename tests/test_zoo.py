@@ -23,6 +23,7 @@ CHECKS = {'balance_steer': (4, 0.75), 'curb': (4, 1.0), 'endo_lift': (4, 1.0),
           'balance_steer_bumpy_step1': (4, 0.75),
           'high_wheeler': (4, 1.0), 'unicycle': (8, 0.75),
           'wheelie': (8, 0.75), 'pivot': (8, 0.75),
+          'endo': (8, 0.5),
           'unicycle_start': (8, 0.75),
           # Two-step learning's first step (the 20 cm tire): up the whole
           # 10 s in 40% of 30 episodes; the second step is zoo:unicycle.
