@@ -3,8 +3,8 @@
 # 0.3 s), refined from zoo:pivot_parts/turn (an earlier CMA search's spline,
 # docs/stunts.md), sigma 0.01: 16 candidates x 6 episodes, 20 generations,
 # all of them run; each generation's best two re-scored on 100 fixed
-# validation episodes (the outcome jumps with the approach speed in bands
-# 0.01 m/s wide, so fewer validation episodes crown a lucky candidate).
+# validation episodes (the outcome jumps with the approach speed, in bands
+# 0.002-0.004 m/s wide, so fewer validation episodes crown a lucky one).
 policy:
   horizon: 0.3
 validation:
