@@ -377,8 +377,7 @@ class BikeTask(base.Task):
     outcomes_lib.check_names([t['outcome'] for t in self._final], available,
                              f'task.final_reward (terrain {terrain!r})')
     outcomes_lib.check_names(
-        [s for s in phases_lib.signals_of(self._phases)
-         if s not in states_lib.STATES], available,
+        phases_lib.outcome_signals(self._phases), available,
         f'task.phases end.signal (terrain {terrain!r})')
     for s in self._needed:
       if s.needs == 'steer' and bike.is_unicycle:
@@ -397,8 +396,7 @@ class BikeTask(base.Task):
     reward's and its phase ends' (the rest are only reported)."""
     used = list(self.spec.success.at_least) + list(self.spec.success.at_most)
     used += [t['outcome'] for t in self._final]
-    used += [s for s in phases_lib.signals_of(self._phases)
-             if s not in states_lib.STATES]
+    used += phases_lib.outcome_signals(self._phases)
     return sorted(set(used))
 
   # ---- episode ----------------------------------------------------------

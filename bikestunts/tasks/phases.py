@@ -239,9 +239,11 @@ def states_of(phases: Sequence[PhaseSpec]) -> List[str]:
   return list(dict.fromkeys(names))
 
 
-def signals_of(phases: Sequence[PhaseSpec]) -> List[str]:
-  """The signals the phase ends watch."""
-  return [p.end['signal'] for p in phases if 'signal' in p.end]
+def outcome_signals(phases: Sequence[PhaseSpec]) -> List[str]:
+  """The stunt outcomes the phase ends watch (the states they watch are
+  measured every step; an outcome may need a terrain feature)."""
+  return [p.end['signal'] for p in phases
+          if 'signal' in p.end and p.end['signal'] not in states_lib.STATES]
 
 
 def ended(spec: PhaseSpec, elapsed: float, signals: Mapping[str, float]

@@ -23,7 +23,6 @@ from bikestunts.framework.sim import names as names_lib
 from bikestunts.policies import base as policy_base
 from bikestunts.policies import zoo
 from bikestunts.tasks import base as task_lib
-from bikestunts.tasks import states as states_lib
 from bikestunts.tasks import outcomes as outcomes_lib
 from bikestunts.tasks import phases as phases_lib
 from bikestunts.tasks import rollout
@@ -131,9 +130,8 @@ class Ride:
                                            end={'time': APPROACH_S}),
                        *spec.phases[1:]]
     task = task_lib.BikeTask(spec)
-    missing = [p.end['signal'] for p in spec.phases[phase:]
-               if 'signal' in p.end and p.end['signal'] not in features
-               and p.end['signal'] not in states_lib.STATES]  # states: always
+    missing = [s for s in phases_lib.outcome_signals(spec.phases[phase:])
+               if s not in features]
     if missing:
       self.unavailable[name] = (f'needs terrain with {missing} (this '
                                 'terrain has none)')
