@@ -143,17 +143,18 @@ def test_bad_options_exit_2_with_one_line(args, message):
 def test_three_different_stunts_chain_in_at_least_half_of_20_seeds():
   # course=chain_bmx: ride, bunny hop over an obstacle, ride, endo lift,
   # ride, curb lift, ride to the goal (issue 14's chain target: 50% of 20
-  # seeds). Measured: 15 of 20 reach the goal with all three performed.
+  # seeds). Measured: 20 of 20 (60 of 60) reach the goal with all three
+  # performed; 15 of 20 before stunts began at level cranks.
   done, results = _chained('chain_bmx', ['bunny_hop', 'endo_lift',
                                          'curb_bmx'])
   assert done >= 10, results
 
 
 @pytest.mark.slow
-def test_the_learned_recovery_after_the_endo_lift_helps_the_chain():
+def test_the_chain_with_the_endo_lifts_learned_recovery_reaches_the_goal():
   # The same course with the endo lift's learned recovery controller
-  # (zoo:endo_lift_recover) in place of its last phase. Measured: 19 of 20
-  # (53 of 60; without it, 41 of 60).
+  # (zoo:endo_lift_recover) in place of its last phase. Measured: 20 of 20
+  # (60 of 60); 19 of 20 (53 of 60) before stunts began at level cranks.
   done, results = _chained('chain_bmx_recover',
                            ['bunny_hop', 'endo_lift_recover', 'curb_bmx'])
   assert done >= 17, results

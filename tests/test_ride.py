@@ -3,6 +3,7 @@ stunts start from the ride and hand back to it, and bikestunts-ride runs in
 a real window (Xvfb), driven by key events."""
 
 import json
+import math
 import os
 import shutil
 import signal
@@ -15,6 +16,17 @@ import pytest
 
 from bikestunts.framework import config as config_lib
 from bikestunts.framework.ride import controller
+
+
+def until_begun(ride, name):
+  """Rides on until a started stunt `name` begins (at level cranks, at
+  most half a crank turn later); the ride's message then."""
+  for _ in range(60):
+    if ride.stunt == name:
+      return ride.message
+    assert ride.queued == name, ride.message
+    ride.step()
+  raise AssertionError(f'{name} did not begin: {ride.message}')
 
 
 def ride_for(ride, seconds, each=None):
@@ -70,7 +82,8 @@ def test_the_curb_lift_climbs_the_curb_from_the_ride(curb):
   ride_for(road, 0.5)
   # The key arms the lift: the stunt's approach rides on to the curb
   # distance it was learned from (1.2 m), then lifts.
-  assert road.start_stunt('curb') == (True, 'curb: armed')
+  assert road.start_stunt('curb')[0], road.message
+  assert until_begun(road, 'curb') == 'curb: armed'
   ride_for(road, 8.0)
   stunt = road.stunts['curb'].task
   assert road.performed == ['curb'] and not road.fallen
@@ -118,17 +131,18 @@ def test_a_stunt_needing_a_terrain_feature_is_not_offered_without_it(road):
 def test_the_bunny_hop_leaves_the_ground_and_rides_on(bmx):
   bmx.reset(seed=5)
   ride_for(bmx, 1.5)
-  assert bmx.start_stunt('bunny_hop') == (True, 'bunny_hop!')
+  assert bmx.start_stunt('bunny_hop')[0], bmx.message
   ride_for(bmx, 7.0)
   hop = bmx.stunts['bunny_hop'].task.outcomes.values
   assert bmx.performed == ['bunny_hop'] and not bmx.fallen
   assert hop['both_up_s'] >= 0.05 and hop['max_clearance_m'] > 0.1
 
 
-def test_the_bunny_hop_from_the_ride_lands_from_most_start_times(bmx):
-  # The hop was learned from one standing start; from the ride the rider
-  # first coasts APPROACH_S (2 s) into its pose. Measured: 36 of these 40
-  # start times land (with a 1 s approach, 31 of 40 did).
+def test_the_bunny_hop_from_the_ride_lands_from_every_start_time(bmx):
+  # The hop was learned from one standing start, cranks level; from the
+  # ride the rider first coasts APPROACH_S (2 s) into its pose, from level
+  # cranks. Measured: 40 of these 40 start times land (before the ride
+  # waited for level cranks, 36 of 40; with a 1 s coast, 31 of 40).
   landed = 0
   for i, start in enumerate(np.arange(1.0, 5.0, 0.1)):
     bmx.reset(seed=i)
@@ -136,7 +150,29 @@ def test_the_bunny_hop_from_the_ride_lands_from_most_start_times(bmx):
     assert bmx.start_stunt('bunny_hop')[0], bmx.message
     ride_for(bmx, 7.0)
     landed += bmx.performed == ['bunny_hop'] and not bmx.fallen
-  assert landed >= 34, landed
+  assert landed == 40, landed
+
+
+def test_the_bunny_hop_waits_for_level_cranks(bmx):
+  bmx.reset(seed=0)
+  ride_for(bmx, 1.0)
+  while bmx.cranks_level():   # a key press between two level positions
+    bmx.step()
+  assert bmx.start_stunt('bunny_hop') == (True, 'bunny_hop: at level cranks')
+  assert bmx.stunt is None and bmx.queued == 'bunny_hop'
+  assert bmx.start_stunt('endo_lift') == (
+      False, 'endo_lift: bunny_hop waits for level cranks')
+  waited = 0.0
+  while bmx.stunt is None:
+    assert bmx.physics.chain_engaged()   # still pedalling
+    crank = bmx.physics.crank_angle()
+    bmx.step()
+    waited += 0.01
+  # It began at the step's start: the crank then within 0.15 rad of level.
+  assert abs(math.remainder(crank, math.pi)) <= controller.LEVEL_CRANKS_RAD
+  assert 0.0 < waited <= 0.6   # at most half a crank turn at ~4 m/s
+  assert bmx.stunt == 'bunny_hop' and bmx.queued is None
+  assert bmx.message == 'bunny_hop!'
 
 
 def test_a_gust_pushes_the_rider_who_stays_up(bmx):
@@ -181,7 +217,7 @@ def test_the_curb_key_starts_the_curb_lift_of_this_cycle():
   ride_for(ride, 1.0)       # (the curb is 7 m ahead)
   session = viewer.Session(ride)
   assert session.apply(ord('C')) == 'curb_bmx'
-  assert ride.stunt == 'curb_bmx' and ride.message == 'curb_bmx: armed'
+  assert until_begun(ride, 'curb_bmx') == 'curb_bmx: armed'
 
 
 def test_the_endo_key_takes_the_endo_lift_with_its_learned_recovery(bmx):
@@ -268,20 +304,16 @@ def _ride_in_a_window(display, tmp_path, monkeypatch):
 def test_ride_in_a_window_turns_hops_and_stays_up(xvfb, tmp_path,
                                                   monkeypatch):
   # The key lands at a wall-clock moment, so the hop starts from a state no
-  # seed fixes; from most of them it lands (the test above: 36 of 40), so
-  # one ride in which it fell is ridden again.
-  for attempt in range(2):
-    result, image = _ride_in_a_window(xvfb, tmp_path / str(attempt),
-                                      monkeypatch)
-    if not result['fallen']:
-      break
+  # seed fixes; it lands from all those the tests above tried.
+  result, image = _ride_in_a_window(xvfb, tmp_path, monkeypatch)
+  assert not result['fallen'], result
   actions = [e['action'] for e in result['events']]
   assert actions == ['bunny_hop'] + ['steer'] * 3, result['events']
-  assert result['events'][0]['message'] == 'bunny_hop!'
+  assert result['events'][0]['message'] in ('bunny_hop!',
+                                            'bunny_hop: at level cranks')
   assert result['handlebar'] == pytest.approx(0.15)
   assert result['yaw_rate'] > 0.2             # turning left, rad/s
   assert result['performed'] == ['bunny_hop']  # hopped and handed back
-  assert not result['fallen']
   pixels = np.frombuffer(image.rgb, np.uint8).reshape(-1, 3)
   assert pixels.std(axis=0).min() > 10          # a rendered scene, not blank
 
@@ -299,7 +331,7 @@ def test_after_the_bunny_hop_the_rider_pedals_again_and_the_endo_follows(bmx):
     if bmx.start_stunt('endo_lift')[0]:
       break
     bmx.step()
-  assert bmx.stunt == 'endo_lift'
+  until_begun(bmx, 'endo_lift')
   ride_for(bmx, 4.0)
   assert bmx.performed == ['bunny_hop', 'endo_lift'] and not bmx.fallen
   assert bmx.outcomes['endo_lift']['max_rear_height_m'] >= 0.2
@@ -350,7 +382,7 @@ def _chain(ride, names, seed):
       if ride.fallen or ride.start_stunt(name)[0]:
         break
       ride.step()
-    while ride.stunt is not None and not ride.fallen:
+    while (ride.stunt or ride.queued) and not ride.fallen:
       ride.step()
   ride_for(ride, 2.0)
   return ride.performed == list(names) and not ride.fallen

@@ -38,11 +38,21 @@ GUST_DURATION = 1.0         # s
 # can hit to the centimetre); elsewhere the approach (with its start
 # settings, e.g. the bunny hop's coasting) lasts APPROACH_S: the rider
 # settles from pedalling into the stunt's pose first (the bunny hop from the
-# ride: 36 of 40 start times land with 2 s, 31 with 1 s; tests/test_ride.py).
+# ride, before LEVEL_CRANKS_RAD: 36 of 40 start times landed with 2 s, 31
+# with 1 s).
 _APPROACH_SIGNALS = ('feature_distance_m', 'feature_time_s')
 _FEATURE_OF_TERRAIN = {'curb': 'curb', 'obstacle': 'obstacle',
                        'stairs': 'steps'}
 APPROACH_S = 2.0
+# Every stunt was learned from episodes that start with the cranks level
+# (crank angle 0); the ride starts one when the cranks next come level
+# (within this many rad, either foot forward), at most half a crank turn
+# after the key. Measured on the BMX: the bunny hop from the ride (seeds 0
+# and 2, keys at 1-4 s every 0.05 s) fell in 14 of the 18 cases begun
+# 14-32 deg before level and landed in the other 102; at level cranks all
+# 120 land. course=chain_bmx went from 15 to 20 of 20 seeds, its
+# endo-recover variant from 19 to 20 (tests/test_ride.py, test_course.py).
+LEVEL_CRANKS_RAD = 0.15
 
 
 @dataclasses.dataclass
@@ -57,6 +67,8 @@ class Stunt:
     speeds: (low, high) speeds it was trained from, m/s.
     approach: The approach's end {signal, below} when the stunt is armed
       (phase 0 ends on the feature ahead), else None.
+    level_cranks: Whether it starts only with the cranks level, as its
+      training episodes did (the cycle has cranks).
   """
   name: str
   task: task_lib.BikeTask
@@ -64,6 +76,7 @@ class Stunt:
   phase: int
   speeds: Tuple[float, float]
   approach: Optional[dict] = None
+  level_cranks: bool = False
 
 
 def available_stunts(bike: str) -> List[str]:
@@ -140,7 +153,7 @@ class Ride:
     self.stunts[name] = Stunt(
         name, task, policy_base.load(zoo.path(name)), phase,
         (init.speed - 2 * init.speed_noise, init.speed + 2 * init.speed_noise),
-        approach)
+        approach, self.physics.has_joint('crank'))
 
   # ---- commands -------------------------------------------------------------
   def reset(self, seed: int = 0) -> None:
@@ -150,6 +163,7 @@ class Ride:
     self.active = self.task
     self.active_policy = self.policy
     self.stunt: Optional[str] = None
+    self.queued: Optional[str] = None   # started when the cranks come level
     self.handlebar = 0.0
     self.speed = float(self.task.spec.initial.speed)
     self.task.set_command('handlebar', 0.0)
@@ -225,6 +239,9 @@ class Ride:
       return self._say(False, f'{name}: fallen (reset first)')
     if self.stunt is not None:
       return self._say(False, f'{name}: {self.stunt} is running')
+    if self.queued is not None:
+      return self._say(False, f'{name}: {self.queued} waits for level '
+                              'cranks')
     stunt = self.stunts[name]
     speed = self.physics.forward_speed()
     low, high = stunt.speeds
@@ -246,13 +263,26 @@ class Ride:
       if not ahead > stunt.approach['below']:
         return self._say(False, f'{name}: no {stunt.approach["signal"][:-2]}'
                                 f' ahead beyond {stunt.approach["below"]:g}')
+    if stunt.level_cranks and not self.cranks_level():
+      self.queued = name
+      return self._say(True, f'{name}: at level cranks')
+    return self._begin(stunt)
+
+  def cranks_level(self) -> bool:
+    """Whether the cranks are level (LEVEL_CRANKS_RAD), either foot
+    forward."""
+    off = math.remainder(self.physics.crank_angle(), math.pi)
+    return abs(off) <= LEVEL_CRANKS_RAD
+
+  def _begin(self, stunt: Stunt) -> Tuple[bool, str]:
     stunt.task.continue_ride(self.physics, self.task.targets,
                              self.task.control, stunt.phase)
     if hasattr(stunt.policy, 'reset'):
       stunt.policy.reset()
-    self.active, self.active_policy, self.stunt = stunt.task, stunt.policy, name
-    return self._say(True, f'{name}!' if stunt.approach is None
-                     else f'{name}: armed')
+    self.active, self.active_policy = stunt.task, stunt.policy
+    self.stunt, self.queued = stunt.name, None
+    return self._say(True, f'{stunt.name}!' if stunt.approach is None
+                     else f'{stunt.name}: armed')
 
   def _say(self, ok: bool, message: str) -> Tuple[bool, str]:
     self.message = message
@@ -264,6 +294,8 @@ class Ride:
     if self.fallen:
       self.time += self.task.spec.control_dt   # the clock runs on
       return
+    if self.queued is not None and self.cranks_level():
+      self._begin(self.stunts[self.queued])
     task = self.active
     xfrc = self.physics.raw_data.xfrc_applied
     force = GUST_FORCE if self.time < self._gust_until else 0.0
@@ -272,7 +304,7 @@ class Ride:
     rollout.control_step(task, self.physics, self.active_policy)
     self.time += task.spec.control_dt
     if task.fallen or task.diverged:
-      self.fallen = True
+      self.fallen, self.queued = True, None
       self.message = 'fell' if task.fallen else 'simulation diverged'
       return
     if self.stunt is not None and task.done:
