@@ -423,20 +423,18 @@ class BikeTask(base.Task):
     for key in ('pelvis', 'torso'):
       if key in rider:
         rider[key] = np.array(rider[key], float)
-    self._begin(physics, actions_lib.Targets(**rider), 0)
+    self._begin(physics, actions_lib.Targets(**rider))
 
   def continue_ride(self, physics: physics_lib.BikePhysics,
                     targets: actions_lib.Targets,
-                    control: rider_control.RiderControl,
-                    phase: int = 0) -> None:
+                    control: rider_control.RiderControl) -> None:
     """Starts this task on a ride in progress, without a reset.
 
     The interactive ride hands the rider from one task to the next (the
     balance task, a stunt, the balance task again): the task takes over
     the physics as it is, the ride's rider targets (with this task's
     `rider` settings, e.g. standing) and control layer, and starts its
-    clock, outcomes and commands at 0 in phase `phase` (the start settings
-    of the phases before it are applied first).
+    clock, outcomes and commands at 0 in its first phase.
     """
     if self.control is None or self.control.physics is not physics:
       self._bind(physics)
@@ -444,7 +442,7 @@ class BikeTask(base.Task):
     for key, value in self.spec.rider.items():
       setattr(targets, key, np.array(value, float)
               if key in ('pelvis', 'torso') else value)
-    self._begin(physics, targets, phase)
+    self._begin(physics, targets)
 
   def set_command(self, name: str, value: float) -> None:
     """Holds user command `name` at `value` from now on (the
@@ -458,7 +456,7 @@ class BikeTask(base.Task):
                    f'commands: {sorted(self.spec.commands)}')
 
   def _begin(self, physics: physics_lib.BikePhysics,
-             targets: actions_lib.Targets, phase: int) -> None:
+             targets: actions_lib.Targets) -> None:
     """What an episode starts with, from the physics as it is now."""
     spec, rng, init = self.spec, self.random, self.spec.initial
     horizon_s = spec.horizon * spec.control_dt
@@ -480,11 +478,11 @@ class BikeTask(base.Task):
     self._final_sums = [0.0] * len(self._final)
     self._values = self._measure(physics)
     self.outcomes.reset(physics)
-    self.phase, self.phase_start, self.done = phase, 0.0, False
-    self.step_phase = phase
+    self.phase, self.phase_start, self.done = 0, 0.0, False
+    self.step_phase = 0
     self.applied = np.full(len(self._all_actions), np.nan)
-    for k in range(phase + 1 if self._phases else 0):
-      phases_lib.apply_start(self._phases[k], self.targets, init.speed,
+    if self._phases:
+      phases_lib.apply_start(self._phases[0], self.targets, init.speed,
                              physics)
       for frozen in {id(f): f for fs in self._phase_frozen for f in fs
                      }.values():

@@ -63,7 +63,6 @@ class Stunt:
     name: Its zoo (task) name.
     task: Its task, bound to the ride's physics when first run.
     policy: Its searched policy.
-    phase: The phase a key press starts it in.
     speeds: (low, high) speeds it was trained from, m/s.
     approach: The approach's end {signal, below} when the stunt is armed
       (phase 0 ends on the feature ahead), else None.
@@ -73,7 +72,6 @@ class Stunt:
   name: str
   task: task_lib.BikeTask
   policy: policy_base.Policy
-  phase: int
   speeds: Tuple[float, float]
   approach: Optional[dict] = None
   level_cranks: bool = False
@@ -130,7 +128,7 @@ class Ride:
     spec = task_lib.TaskSpec.from_config(run['task'])
     arena = self.physics.scene.arena.features
     features = outcomes_lib.names(arena)
-    phase, approach = 0, None
+    approach = None
     first = spec.phases[0].end if spec.phases else {}
     if first.get('signal') in _APPROACH_SIGNALS:
       # Armed against the kind of feature it was learned on (the bunny
@@ -143,7 +141,7 @@ class Ride:
                                            end={'time': APPROACH_S}),
                        *spec.phases[1:]]
     task = task_lib.BikeTask(spec)
-    missing = [s for s in phases_lib.outcome_signals(spec.phases[phase:])
+    missing = [s for s in phases_lib.outcome_signals(spec.phases)
                if s not in features]
     if missing:
       self.unavailable[name] = (f'needs terrain with {missing} (this '
@@ -151,7 +149,7 @@ class Ride:
       return
     init = spec.initial
     self.stunts[name] = Stunt(
-        name, task, policy_base.load(zoo.path(name)), phase,
+        name, task, policy_base.load(zoo.path(name)),
         (init.speed - 2 * init.speed_noise, init.speed + 2 * init.speed_noise),
         approach, self.physics.has_joint('crank'))
 
@@ -276,7 +274,7 @@ class Ride:
 
   def _begin(self, stunt: Stunt) -> Tuple[bool, str]:
     stunt.task.continue_ride(self.physics, self.task.targets,
-                             self.task.control, stunt.phase)
+                             self.task.control)
     if hasattr(stunt.policy, 'reset'):
       stunt.policy.reset()
     self.active, self.active_policy = stunt.task, stunt.policy
