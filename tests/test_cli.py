@@ -98,6 +98,22 @@ def test_train_checks_pass_on_good_input(tmp_path):
   train.check_args(['--cfg', 'job'])  # Hydra's flags: Hydra's business
 
 
+def test_train_takes_a_task_kept_outside_the_package(capsys, tmp_path):
+  # docs/mdp.md, "Adding a task": the file goes in a task/ subfolder.
+  (tmp_path / 'task').mkdir()
+  (tmp_path / 'task' / 'my_hop.yaml').write_text(
+      '# @package _global_\ndefaults:\n  - /task/back_hop\n'
+      'task:\n  name: my_hop\n')
+  search = f'hydra.searchpath=[file://{tmp_path}]'
+  train.check_args([*TINY, search, 'task=my_hop',
+                    f'hydra.run.dir={tmp_path / "run"}'])
+  (tmp_path / 'task' / 'my_hop.yaml').rename(tmp_path / 'my_hop.yaml')
+  _fails(capsys, train.check_args, [*TINY, search, 'task=my_hop'],
+         "Could not find 'task/my_hop'", 'valid task options: back_hop',
+         'or a task/<name>.yaml of your own in a folder named by '
+         "'hydra.searchpath=[file://<folder>]'")
+
+
 def test_train_refuses_an_existing_run_and_leaves_it(capsys, tmp_path):
   run = tmp_path / 'run'
   run.mkdir()

@@ -310,6 +310,9 @@ def hydra_text(e: Exception) -> str:
   message = re.sub(r"^In '[^']*': ", '', ' '.join(text))
   if group:
     message += f'; valid {group} options: {", ".join(options)}'
+    if '/' not in group:   # a config file of one's own (docs/mdp.md)
+      message += (f' (or a {group}/<name>.yaml of your own in a folder '
+                  "named by 'hydra.searchpath=[file://<folder>]')")
   if cause is not e and isinstance(
       cause, omegaconf_errors.OmegaConfBaseException):
     message += f' ({one_line(cause)})'
