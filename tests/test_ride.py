@@ -175,6 +175,20 @@ def test_the_bunny_hop_waits_for_level_cranks(bmx):
   assert bmx.message == 'bunny_hop!'
 
 
+def test_a_stunt_whose_cranks_do_not_come_level_begins_after_a_second(
+    bmx, monkeypatch):
+  bmx.reset(seed=0)
+  ride_for(bmx, 1.0)
+  while bmx.cranks_level():
+    bmx.step()
+  assert bmx.start_stunt('bunny_hop')[0] and bmx.queued == 'bunny_hop'
+  monkeypatch.setattr(bmx.physics, 'crank_angle', lambda: 1.0)  # standing
+  ride_for(bmx, controller.LEVEL_CRANKS_WAIT_S - 0.01)
+  assert bmx.queued == 'bunny_hop' and bmx.stunt is None
+  ride_for(bmx, 0.02)
+  assert bmx.stunt == 'bunny_hop' and bmx.queued is None
+
+
 def test_a_gust_pushes_the_rider_who_stays_up(bmx):
   def max_sideways(gust):
     bmx.reset(seed=6)

@@ -53,6 +53,7 @@ APPROACH_S = 2.0
 # 120 land. course=chain_bmx went from 15 to 20 of 20 seeds, its
 # endo-recover variant from 19 to 20 (tests/test_ride.py, test_course.py).
 LEVEL_CRANKS_RAD = 0.15
+LEVEL_CRANKS_WAIT_S = 1.0   # then it begins anyway (cranks that do not turn)
 
 
 @dataclasses.dataclass
@@ -162,6 +163,7 @@ class Ride:
     self.active_policy = self.policy
     self.stunt: Optional[str] = None
     self.queued: Optional[str] = None   # started when the cranks come level
+    self._queued_at = 0.0
     self.handlebar = 0.0
     self.speed = float(self.task.spec.initial.speed)
     self.task.set_command('handlebar', 0.0)
@@ -262,7 +264,7 @@ class Ride:
         return self._say(False, f'{name}: no {stunt.approach["signal"][:-2]}'
                                 f' ahead beyond {stunt.approach["below"]:g}')
     if stunt.level_cranks and not self.cranks_level():
-      self.queued = name
+      self.queued, self._queued_at = name, self.time
       return self._say(True, f'{name}: at level cranks')
     return self._begin(stunt)
 
@@ -292,7 +294,9 @@ class Ride:
     if self.fallen:
       self.time += self.task.spec.control_dt   # the clock runs on
       return
-    if self.queued is not None and self.cranks_level():
+    if self.queued is not None and (
+        self.cranks_level()
+        or self.time - self._queued_at >= LEVEL_CRANKS_WAIT_S):
       self._begin(self.stunts[self.queued])
     task = self.active
     xfrc = self.physics.raw_data.xfrc_applied
