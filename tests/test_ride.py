@@ -153,11 +153,17 @@ def test_the_bunny_hop_from_the_ride_lands_from_every_start_time(bmx):
   assert landed == 40, landed
 
 
+def _between_level_cranks(ride):
+  """Resets `ride` (seed 0) and rides 1 s on, to a moment when the cranks
+  are not level (a key press between two level positions)."""
+  ride.reset(seed=0)
+  ride_for(ride, 1.0)
+  while ride.cranks_level():
+    ride.step()
+
+
 def test_the_bunny_hop_waits_for_level_cranks(bmx):
-  bmx.reset(seed=0)
-  ride_for(bmx, 1.0)
-  while bmx.cranks_level():   # a key press between two level positions
-    bmx.step()
+  _between_level_cranks(bmx)
   assert bmx.start_stunt('bunny_hop') == (True, 'bunny_hop: at level cranks')
   assert bmx.stunt is None and bmx.queued == 'bunny_hop'
   assert bmx.start_stunt('endo_lift') == (
@@ -177,10 +183,7 @@ def test_the_bunny_hop_waits_for_level_cranks(bmx):
 
 def test_a_stunt_whose_cranks_do_not_come_level_begins_after_a_second(
     bmx, monkeypatch):
-  bmx.reset(seed=0)
-  ride_for(bmx, 1.0)
-  while bmx.cranks_level():
-    bmx.step()
+  _between_level_cranks(bmx)
   assert bmx.start_stunt('bunny_hop')[0] and bmx.queued == 'bunny_hop'
   monkeypatch.setattr(bmx.physics, 'crank_angle', lambda: 1.0)  # standing
   ride_for(bmx, controller.LEVEL_CRANKS_WAIT_S - 0.01)

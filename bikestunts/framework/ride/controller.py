@@ -67,15 +67,12 @@ class Stunt:
     speeds: (low, high) speeds it was trained from, m/s.
     approach: The approach's end {signal, below} when the stunt is armed
       (phase 0 ends on the feature ahead), else None.
-    level_cranks: Whether it starts only with the cranks level, as its
-      training episodes did (the cycle has cranks).
   """
   name: str
   task: task_lib.BikeTask
   policy: policy_base.Policy
   speeds: Tuple[float, float]
   approach: Optional[dict] = None
-  level_cranks: bool = False
 
 
 def available_stunts(bike: str) -> List[str]:
@@ -152,7 +149,7 @@ class Ride:
     self.stunts[name] = Stunt(
         name, task, policy_base.load(zoo.path(name)),
         (init.speed - 2 * init.speed_noise, init.speed + 2 * init.speed_noise),
-        approach, self.physics.has_joint('crank'))
+        approach)
 
   # ---- commands -------------------------------------------------------------
   def reset(self, seed: int = 0) -> None:
@@ -263,14 +260,16 @@ class Ride:
       if not ahead > stunt.approach['below']:
         return self._say(False, f'{name}: no {stunt.approach["signal"][:-2]}'
                                 f' ahead beyond {stunt.approach["below"]:g}')
-    if stunt.level_cranks and not self.cranks_level():
+    if not self.cranks_level():
       self.queued, self._queued_at = name, self.time
       return self._say(True, f'{name}: at level cranks')
     return self._begin(stunt)
 
   def cranks_level(self) -> bool:
     """Whether the cranks are level (LEVEL_CRANKS_RAD), either foot
-    forward."""
+    forward; True for a cycle without cranks."""
+    if not self.physics.has_joint('crank'):
+      return True
     off = math.remainder(self.physics.crank_angle(), math.pi)
     return abs(off) <= LEVEL_CRANKS_RAD
 
