@@ -86,8 +86,8 @@ def _start(task):
   """Known targets, away from every bound."""
   task.targets = actions_lib.Targets(handlebar=0.1, wheel_speed=6.0,
                                      front_brake=0.0,
-                                     pelvis=np.array([0.01, -0.02, 0.03]),
-                                     torso=np.array([0.1, -0.05, 0.02]))
+                                     pelvis=[0.01, -0.02, 0.03],
+                                     torso=[0.1, -0.05, 0.02])
 
 
 def _target(task, name):

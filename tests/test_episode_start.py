@@ -93,8 +93,8 @@ def test_whole_timesteps_pass_and_bad_timesteps_name_their_key():
 
 def test_targets_become_the_riders_command():
   t = actions_lib.Targets(handlebar=0.1, wheel_speed=3.0, front_brake=5.0,
-                          rear_brake=7.0, pelvis=np.array([0.01, 0.02, 0.03]),
-                          torso=np.array([0.1, 0.2, 0.3]), seated=False)
+                          rear_brake=7.0, pelvis=[0.01, 0.02, 0.03],
+                          torso=[0.1, 0.2, 0.3], seated=False)
   c = t.command()
   assert (c.handlebar, c.wheel_speed, c.front_brake, c.rear_brake) == (
       0.1, 3.0, 5.0, 7.0)

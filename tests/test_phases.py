@@ -234,8 +234,8 @@ def test_start_settings_by_hand():
   targets, physics = actions_lib.Targets(wheel_speed=1.0, seated=True), Chain()
   phases_lib.apply_start(spec, targets, 3.5, physics)
   assert physics.engaged is False
-  assert targets.pelvis.tolist() == [0.1, -0.05, 0.02]
-  assert targets.torso.tolist() == [0.3, 0.0, -0.1]
+  assert targets.pelvis == [0.1, -0.05, 0.02]
+  assert targets.torso == [0.3, 0.0, -0.1]
   assert targets.wheel_speed == 3.5 and targets.seated is False
   assert targets.front_brake == 12.0 and targets.handlebar == 0.2
   spec = phases_lib.PhaseSpec(name='p', start={'chain': True,

@@ -21,12 +21,11 @@ def _cfg(*overrides):
 
 def test_a_new_term_is_one_function(monkeypatch):
   """A registered function becomes a term a task config can name, with its
-  keyword parameters as the entry's keys and StateName ones measured."""
+  keyword parameters as the entry's keys and StateName ones measured; it
+  returns the step function."""
 
-  def pitch_squared(values, dt, *, state: rewards_lib.StateName,
-                    weight: float = 1.0):
-    del dt
-    return -weight * values[state] ** 2
+  def pitch_squared(*, state: rewards_lib.StateName, weight: float = 1.0):
+    return lambda values, dt: -weight * values[state] ** 2
 
   monkeypatch.setitem(rewards_lib.REGISTRY, 'pitch_squared', pitch_squared)
   terms = rewards_lib.parse([{'term': 'pitch_squared', 'state': 'pitch',

@@ -245,7 +245,9 @@ class NeatPolicy(base.Policy):
 
   def act(self, t, obs):
     out = self.net.activate(np.asarray(obs, dtype=float).tolist())
-    return 2.0 * np.array(out) - 1.0
+    # On Python floats, then np.fromiter: the same values as numpy's
+    # 2 out - 1, at less cost per control step (docs/performance.md).
+    return np.fromiter([2.0 * v - 1.0 for v in out], float, len(out))
 
   def network_summary(self):
     """{'hidden_nodes': genome nodes that are not outputs,

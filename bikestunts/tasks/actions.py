@@ -14,8 +14,6 @@ import dataclasses
 import functools
 from typing import Callable, Dict, Optional, Sequence
 
-import numpy as np
-
 from bikestunts.framework.rider import control as rider_control
 
 # Bounds of the integrated targets.
@@ -25,6 +23,24 @@ PELVIS_LIMIT = 0.2       # m
 TORSO_LIMIT = 0.7        # rad
 
 
+def three_floats(key: str, value) -> list:
+  """A pelvis or torso setting as a list of three floats.
+
+  Raises:
+    ValueError: naming `key`, unless `value` is three numbers.
+  """
+  try:
+    floats = [float(v) for v in value]
+  except (TypeError, ValueError):
+    floats = []
+  if len(floats) != 3:
+    raise ValueError(f'{key}={value!r}: must be three numbers '
+                     '(forward, left, up offsets in m for the pelvis; '
+                     'sagittal, coronal, transverse angles in rad for the '
+                     'torso)')
+  return floats
+
+
 @dataclasses.dataclass
 class Targets:
   """The rider's command as built up by the actions (persists per episode)."""
@@ -32,8 +48,10 @@ class Targets:
   wheel_speed: Optional[float] = None
   front_brake: float = 0.0
   rear_brake: float = 0.0
-  pelvis: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
-  torso: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
+  # Three floats each, as lists (read and written every control step:
+  # Python floats cost less there than numpy's scalars).
+  pelvis: list = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+  torso: list = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
   seated: Optional[bool] = None
   # Lowest wheel-speed target rear_accel/front_accel can reach, m/s (< 0:
   # pedalling backward, e.g. a unicycle's start; task.rider.wheel_speed_min).
@@ -43,7 +61,7 @@ class Targets:
     # Positional, in Command's field order: keywords cost ~0.4 µs a step.
     return rider_control.Command(
         self.handlebar, self.wheel_speed, self.front_brake, self.rear_brake,
-        tuple(self.pelvis.tolist()), tuple(self.torso.tolist()), self.seated)
+        tuple(self.pelvis), tuple(self.torso), self.seated)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -91,12 +109,12 @@ def _front_brake(t: Targets, v: float, dt: float) -> None:
 # Per-axis actions: module-level functions bound to their axis with
 # functools.partial (called, not built, at every step).
 def _pelvis_rate(t: Targets, v: float, dt: float, *, axis: int) -> None:
-  t.pelvis[axis] = min(max(float(t.pelvis[axis]) + v * dt, -PELVIS_LIMIT),
+  t.pelvis[axis] = min(max(t.pelvis[axis] + v * dt, -PELVIS_LIMIT),
                        PELVIS_LIMIT)
 
 
 def _torso_rate(t: Targets, v: float, dt: float, *, axis: int) -> None:
-  t.torso[axis] = min(max(float(t.torso[axis]) + v * dt, -TORSO_LIMIT),
+  t.torso[axis] = min(max(t.torso[axis] + v * dt, -TORSO_LIMIT),
                       TORSO_LIMIT)
 
 

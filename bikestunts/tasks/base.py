@@ -47,12 +47,12 @@ _NO_GEOMS = np.zeros((0, 2), np.int32)  # contacts the fall check ignores
 
 @numba.njit(cache=True)
 def _step_status(qpos, qvel, warnings, xmat, max_roll, max_pitch, geoms,
-                 kind) -> int:
+                 ncon, kind) -> int:
   """DIVERGED for a NaN or infinity in the state or a MuJoCo bad-state
   warning; else FALLEN for |roll| or |pitch| past its limit or anything but
-  a tire touching a world (terrain) geom, over the step's (geom1, geom2)
-  contact rows (`kind`: each geom's _WORLD, _TIRE or _OTHER); else RUNNING
-  (one compiled call every control step)."""
+  a tire touching a world (terrain) geom, over the first `ncon` (geom1,
+  geom2) rows of `geoms`, the step's contacts (`kind`: each geom's _WORLD,
+  _TIRE or _OTHER); else RUNNING (one compiled call every control step)."""
   for x in qpos:
     if not math.isfinite(x):
       return DIVERGED
@@ -65,7 +65,7 @@ def _step_status(qpos, qvel, warnings, xmat, max_roll, max_pitch, geoms,
   if (abs(_roll_of_xmat(xmat)) > max_roll
       or abs(_pitch_of_xmat(xmat)) > max_pitch):
     return FALLEN
-  for k in range(geoms.shape[0]):
+  for k in range(min(ncon, geoms.shape[0])):
     k1, k2 = kind[geoms[k, 0]], kind[geoms[k, 1]]
     if (k1 == _WORLD or k2 == _WORLD) and not (k1 == _TIRE or k2 == _TIRE):
       return FALLEN
@@ -259,6 +259,9 @@ class TaskSpec:
     if unknown:
       raise ValueError(f'{context}.rider: unknown key(s) {unknown}; valid: '
                        f'{sorted(rider_keys)}')
+    for key in ('pelvis', 'torso'):
+      if key in spec.rider:
+        actions_lib.three_floats(f'{context}.rider.{key}', spec.rider[key])
     states_lib.lookup(spec.states, f'{context}.states')
     actions_lib.lookup(spec.actions, f'{context}.actions')
     rewards_lib.parse(spec.reward, spec.name)
@@ -422,7 +425,7 @@ class BikeTask(base.Task):
     rider = {'wheel_speed': init.speed, 'seated': True, **spec.rider}
     for key in ('pelvis', 'torso'):
       if key in rider:
-        rider[key] = np.array(rider[key], float)
+        rider[key] = actions_lib.three_floats(key, rider[key])
     self._begin(physics, actions_lib.Targets(**rider))
 
   def continue_ride(self, physics: physics_lib.BikePhysics,
@@ -440,7 +443,7 @@ class BikeTask(base.Task):
       self._bind(physics)
     self.control = control
     for key, value in self.spec.rider.items():
-      setattr(targets, key, np.array(value, float)
+      setattr(targets, key, actions_lib.three_floats(key, value)
               if key in ('pelvis', 'torso') else value)
     self._begin(physics, targets)
 
@@ -480,7 +483,8 @@ class BikeTask(base.Task):
     self.outcomes.reset(physics)
     self.phase, self.phase_start, self.done = 0, 0.0, False
     self.step_phase = 0
-    self.applied = np.full(len(self._all_actions), np.nan)
+    # (a list: written every control step, floats cost less than numpy's)
+    self.applied = [math.nan] * len(self._all_actions)
     if self._phases:
       phases_lib.apply_start(self._phases[0], self.targets, init.speed,
                              physics)
@@ -559,7 +563,7 @@ class BikeTask(base.Task):
         out = np.asarray(frozen.act(self.policy_time, self._values)).tolist()
         pairs += [(self._slot[n], v) for n, v in zip(frozen.actions, out)]
       pairs += self._phase_hold[k]
-      self.applied[:] = np.nan
+      self.applied[:] = [math.nan] * len(self.applied)
     targets, applied, maps = self.targets, self.applied, self._action_maps
     dt = self.spec.control_dt
     for slot, value in pairs:
@@ -615,9 +619,11 @@ class BikeTask(base.Task):
 
   def _status(self, physics) -> int:
     """RUNNING, DIVERGED or FALLEN (`_step_status`) as the physics is now."""
-    geoms = (physics.contact_geom_array()
-             if self.spec.termination.ground_contact else _NO_GEOMS)
-    return _step_status(*self._status_args, geoms, self._geom_kind)
+    if self.spec.termination.ground_contact:
+      geoms, ncon = physics.contact_geom_buffer(), physics.raw_data.ncon
+    else:
+      geoms, ncon = _NO_GEOMS, 0
+    return _step_status(*self._status_args, geoms, ncon, self._geom_kind)
 
   def _has_fallen(self, physics) -> bool:
     """Whether the cycle has fallen (past the roll or pitch limit, or
@@ -627,8 +633,11 @@ class BikeTask(base.Task):
   def observation_vector(self) -> np.ndarray:
     """What policies see: the task's states in order, each divided by its
     typical magnitude (`State.scale`)."""
+    # np.fromiter: in the control loop, np.array on a list costs several
+    # µs more (docs/performance.md).
     values = self._values
-    return np.array([values[name] / scale for name, scale in self._scales])
+    return np.fromiter([values[name] / scale for name, scale in self._scales],
+                       float, len(self._scales))
 
   def get_observation(self, physics) -> 'collections.OrderedDict':
     """The same normalized values as `observation_vector`, by state name."""

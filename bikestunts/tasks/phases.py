@@ -203,6 +203,12 @@ def parse(cfgs: Sequence[Mapping[str, Any]], searched: Sequence[str],
     if unknown:
       raise config_lib.ConfigError(
           f'{at}.start: unknown key(s) {unknown}; valid: {list(START_KEYS)}')
+    for key in ('pelvis', 'torso'):
+      if key in spec.start:
+        try:
+          actions_lib.three_floats(f'{at}.start.{key}', spec.start[key])
+        except ValueError as e:
+          raise config_lib.ConfigError(str(e)) from None
     unknown = sorted(set(spec.end) - set(END_KEYS))
     if unknown:
       raise config_lib.ConfigError(
@@ -267,7 +273,7 @@ def apply_start(spec: PhaseSpec, targets: actions_lib.Targets,
     if key == 'chain':
       physics.set_chain(bool(value))
     elif key in ('pelvis', 'torso'):
-      getattr(targets, key)[:] = np.asarray(value, float)
+      setattr(targets, key, actions_lib.three_floats(key, value))
     elif key == 'wheel_speed' and value == 'nominal':
       targets.wheel_speed = nominal_speed
     else:

@@ -1,11 +1,13 @@
 """Reward terms composed in task configs: R = Σ terms (paper eq. 5).
 
-A term is a function registered with `@term`. Its first two arguments are
-the step's state values (name -> value) and the control period Δt; its
-keyword-only parameters are what a config entry sets. Parameters annotated
-`StateName` or `StateNames` name states (checked against Table 1 at config
-time, and measured every step). A config entry names the term and its
-parameters:
+A term is a function registered with `@term`. Its keyword-only parameters
+are what a config entry sets, and it returns the term itself: a function
+of the step's state values (name -> value) and the control period Δt,
+made once per task and called every control step (a closure over the
+parameters: a plain call, where binding keyword arguments every step
+costs ~2 µs, docs/performance.md). Parameters annotated `StateName` or
+`StateNames` name states (checked against Table 1 at config time, and
+measured every step). A config entry names the term and its parameters:
 
 * ``{term: upright}``: 1 per step while the cycle has not fallen (eq. 3);
 * ``{term: state, state: pitch, scale: -1}``: scale · X (e.g. R_t = −β);
@@ -37,7 +39,8 @@ StateName = typing.NewType('StateName', str)
 StateNames = typing.NewType('StateNames', tuple)
 
 Values = Mapping[str, float]
-TermFn = Callable[..., float]
+StepFn = Callable[[Values, float], float]  # (values, Δt) -> the term's value
+TermFn = Callable[..., StepFn]  # a registered term: parameters -> StepFn
 
 REGISTRY: Dict[str, TermFn] = {}
 
@@ -49,46 +52,37 @@ def term(fn: TermFn) -> TermFn:
 
 
 # ---- the terms ----------------------------------------------------------------
-
-
 @term
-def upright(values: Values, dt: float) -> float:
+def upright() -> StepFn:
   """1 per step while the cycle is up (the task adds nothing once fallen)."""
-  del values, dt
-  return 1.0
+  return lambda values, dt: 1.0
 
 
 @term
-def state(values: Values, dt: float, *, state: StateName,  # pylint: disable=redefined-outer-name
-          scale: float = 1.0) -> float:
+def state(*, state: StateName, scale: float = 1.0) -> StepFn:  # pylint: disable=redefined-outer-name
   """scale · X."""
-  del dt
-  return scale * values[state]
+  return lambda values, dt: scale * values[state]
 
 
 @term
-def product(values: Values, dt: float, *, states: StateNames,
-            scale: float = 1.0) -> float:
+def product(*, states: StateNames, scale: float = 1.0) -> StepFn:
   """scale · Π X over `states`."""
-  del dt
-  return scale * math.prod(values[n] for n in states)
+  return lambda values, dt: scale * math.prod(values[n] for n in states)
 
 
 @term
-def gated(values: Values, dt: float, *, state: StateName, gate: StateName,  # pylint: disable=redefined-outer-name
-          above: float = 0.0, scale: float = 1.0) -> float:
+def gated(*, state: StateName, gate: StateName, above: float = 0.0,  # pylint: disable=redefined-outer-name
+          scale: float = 1.0) -> StepFn:
   """scale · X · Δt while the `gate` state exceeds `above`, else 0."""
-  if values[gate] > above:
-    return scale * values[state] * dt
-  return 0.0
+  return lambda values, dt: (scale * values[state] * dt
+                             if values[gate] > above else 0.0)
 
 
 @term
-def inverse(values: Values, dt: float, *, state: StateName,  # pylint: disable=redefined-outer-name
-            weight: float = 1.0, eps: float = 0.1) -> float:
+def inverse(*, state: StateName, weight: float = 1.0,  # pylint: disable=redefined-outer-name
+            eps: float = 0.1) -> StepFn:
   """w / (|X| + ε): largest when X is near zero."""
-  del dt
-  return weight / (abs(values[state]) + eps)
+  return lambda values, dt: weight / (abs(values[state]) + eps)
 
 
 # ---- configuration ------------------------------------------------------------
@@ -113,11 +107,11 @@ class Term:
     return self.fn(values, dt)
 
   @functools.cached_property
-  def fn(self) -> Callable[[Values, float], float]:
-    """The registered function with the parameters bound, made once: the
-    task's reward calls it every control step (without `__call__`'s extra
-    call)."""
-    return functools.partial(REGISTRY[self.name], **self.params)
+  def fn(self) -> StepFn:
+    """The step function of the registered term with these parameters,
+    made once: the task's reward calls it every control step (without
+    `__call__`'s extra call)."""
+    return REGISTRY[self.name](**self.params)
 
 
 def _signature(fn: TermFn):

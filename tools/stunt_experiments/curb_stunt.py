@@ -60,7 +60,7 @@ def episode(task, ph, theta, seed, recorder=None):
       v_trig = ph.rear_wheel_speed()
     if phase == 'lift' and (t_rear is not None or t - t_trig >= LIFT_TIMEOUT):
       phase, t_bal = 'balance', t
-      task.targets.torso[:] = 0.0
+      task.targets.torso = [0.0, 0.0, 0.0]
       task.targets.wheel_speed = nominal
     a = np.zeros(3)
     a[0] = bal(ph)

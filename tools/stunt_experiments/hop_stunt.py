@@ -81,7 +81,7 @@ def episode(task, ph, theta, seed, recorder=None):
     if phase == 'hop' and t - t_trig >= HOP_H - 1e-9:
       phase = 'land'
       if not G.get('smooth_land'):
-        task.targets.pelvis[:] = 0.0; task.targets.torso[:] = 0.0
+        task.targets.pelvis = [0.0, 0.0, 0.0]; task.targets.torso = [0.0, 0.0, 0.0]
       if G['coast']:
         ph.set_chain(True); task.targets.wheel_speed = G['nominal']
     a = np.zeros(len(task.spec.actions)); a[0] = bal(ph)

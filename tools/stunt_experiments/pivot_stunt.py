@@ -58,7 +58,7 @@ def episode(task, ph, theta, seed, recorder=None):
       phase, t_piv = 'pivot', t; task.targets.seated = False
     if phase == 'pivot' and (t_down is not None or t - t_piv >= PIVOT_H - 1e-9):
       phase = 'balance'
-      task.targets.front_brake = 0.0; task.targets.pelvis[:] = 0.0
+      task.targets.front_brake = 0.0; task.targets.pelvis = [0.0, 0.0, 0.0]
       task.targets.wheel_speed = G['land_speed'] or G['nominal']
       if G['sit_after']: task.targets.seated = True
     a = np.zeros(4)

@@ -92,12 +92,13 @@ class HandPD:
   def act(self, t: float, obs: np.ndarray) -> np.ndarray:
     del t
     # On Python floats: the same products as an array's, without numpy's
-    # per-call cost on 4 values.
-    obs = [x * s for x, s in zip(np.asarray(obs, float).tolist(),
-                                 self.scales)]
+    # per-call cost on 4 values (the task passes a float array).
+    handlebar, _, roll, roll_rate = obs = [
+        x * s for x, s in zip(obs.tolist(), self.scales)]
     if self.record is not None:
       self.record.append(np.array(obs))
-    return np.array([pd_action(self.gains, obs[0], obs[2], obs[3])])
+    return np.fromiter([pd_action(self.gains, handlebar, roll, roll_rate)],
+                       float, 1)
 
 
 def obs_scales(task) -> List[float]:

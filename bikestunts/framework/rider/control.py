@@ -18,7 +18,6 @@ from typing import Optional, Sequence
 from absl import logging
 from dm_control.rl import control
 import mujoco
-import numba
 import numpy as np
 
 from bikestunts.framework.sim import physics as physics_lib
@@ -55,19 +54,6 @@ class Command:
   seated: Optional[bool] = None
 
 
-@numba.njit(cache=True)
-def _write_targets(ctrl, ids, q, previous, lead_now, lead_prev,
-                   lead: bool) -> None:
-  """ctrl[ids] = q, or with `lead` lead_now q - lead_prev previous
-  (compiled: one call instead of numpy operations and a fancy-index copy,
-  every control step)."""
-  for k in range(q.shape[0]):
-    if lead:
-      ctrl[ids[k]] = lead_now[k] * q[k] - lead_prev[k] * previous[k]
-    else:
-      ctrl[ids[k]] = q[k]
-
-
 class RiderControl:
   """Turns `Command`s into servo targets for a scene with a rider.
 
@@ -100,6 +86,7 @@ class RiderControl:
     self._default = (*(float(x) for x in d.pelvis),
                      *(float(x) for x in d.torso), float(d.pelvis_pitch),
                      float(d.elbow_out), float(d.knee_out), float(d.foot_pitch))
+    self._default_array = np.array(self._default)
     self._ik_constants = pose_lib.ik_constants(self.bike_geometry,
                                                self.rider_geometry)
     self._points = np.empty((2, 7, 3))  # the IK's limb points (unused here)
@@ -139,9 +126,17 @@ class RiderControl:
     self._ctrl = d.ctrl
     self._plain_step = (not physics.legacy_step or model.opt.integrator
                         == mujoco.mjtIntegrator.mjINT_RK4)
-    self._warnings_before = np.array(physics._warnings)  # pylint: disable=protected-access
-    self._warnings_seen = self._warnings_before.tobytes()
+    # MuJoCo's warning counters (a live view) and their values at the last
+    # check, each also as a memoryview: comparing those costs less than any
+    # numpy call, every control step.
+    self._warnings = physics._warnings  # pylint: disable=protected-access
+    self._warnings_before = np.array(self._warnings)
+    self._warnings_now_view = memoryview(self._warnings)
+    self._warnings_before_view = memoryview(self._warnings_before)
     self._previous: Optional[np.ndarray] = None
+    # The solve's output alternates between two buffers (the last step's
+    # targets stay in `_previous`): no array is made per control step.
+    self._buffers = (np.empty(len(names)), np.empty(len(names)))
     self._crank_ref: Optional[float] = None
     self._brakes: Optional[tuple] = None  # last (front, rear) written
     self._seated: Optional[bool] = None  # last seat weld state written
@@ -153,8 +148,7 @@ class RiderControl:
     self._crank_ref = None
     self._brakes = None
     self._seated = None  # last seat weld state written
-    self._warnings_before[:] = self.physics._warnings  # pylint: disable=protected-access
-    self._warnings_seen = self._warnings_before.tobytes()
+    self._warnings_before[:] = self._warnings
 
   def driven_wheel_speed(self) -> float:
     """Linear speed of the driven wheel (spin x radius), m/s."""
@@ -184,22 +178,19 @@ class RiderControl:
     """Writes servo targets, brakes and the seat weld for one control step."""
     physics = self.physics
     # The command's offsets on the default pose, as floats, solved in
-    # solve's one fixed joint order (that of _joint_names).
+    # solve's one fixed joint order (that of _joint_names); pedalling adds
+    # the servos' velocity lead, lead (q - previous) / dt.
     px, py, pz = command.pelvis
     phi, psi, chi = command.torso
-    dx, dy, dz, dphi, dpsi, dchi, pitch, elbow, knee, foot = self._default
-    q = np.empty(len(self._joint_names))
-    pose_lib.solve_into(
-        self._ik_constants, dx + px, dy + py, dz + pz, dphi + phi,
-        dpsi + psi, dchi + chi, pitch,
-        command.handlebar if self.has_handlebar else 0.0,
-        self.crank_target(command.wheel_speed), elbow, knee, foot, q,
-        self._points)
-    # Pedalling: q + lead * (q - previous) / dt.
     previous = self._previous
-    lead = previous is not None and self._crank_ref is not None
-    _write_targets(self._ctrl, self._ctrl_ids, q, q if previous is None
-                   else previous, self._lead_now, self._lead_prev, lead)
+    q = self._buffers[previous is self._buffers[0]]
+    crank = self.crank_target(command.wheel_speed)
+    pose_lib.solve_offsets_into(
+        self._ik_constants, self._default_array, px, py, pz, phi, psi, chi,
+        command.handlebar if self.has_handlebar else 0.0, crank, q,
+        self._points, self._ctrl, self._ctrl_ids,
+        q if previous is None else previous, self._lead_now, self._lead_prev,
+        previous is not None and self._crank_ref is not None)
     self._previous = q
     brakes = (command.front_brake, command.rear_brake)
     if brakes != self._brakes:  # most steps leave them as they are
@@ -237,16 +228,13 @@ class RiderControl:
       mujoco.mj_step(m, d, self.substeps - 1)
     mujoco.mj_step1(m, d)
     # dm_control's check_invalid_state, without its context manager's cost:
-    # any new MuJoCo warning is an invalid state. The counters' bytes are
-    # compared first (most steps change none); a count that fell (the
-    # counters were reset) is only remembered, so that its next warning
-    # counts as new.
-    warnings = physics._warnings  # pylint: disable=protected-access
-    if warnings.tobytes() != self._warnings_seen:
-      before = self._warnings_before
+    # any new MuJoCo warning is an invalid state. The counters are compared
+    # first (most steps change none); a count that fell (the counters were
+    # reset) is only remembered, so that its next warning counts as new.
+    if self._warnings_now_view != self._warnings_before_view:
+      warnings, before = self._warnings, self._warnings_before
       new = warnings > before
       before[:] = warnings
-      self._warnings_seen = before.tobytes()
       if new.any():
         self._invalid_state(new)
 

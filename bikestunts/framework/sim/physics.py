@@ -85,25 +85,29 @@ class BikePhysics(mjcf.Physics):
     return self.data.ptr
 
   def contact_geom_array(self) -> np.ndarray:
-    """This step's contacts' (geom1, geom2), an (ncon, 2) int32 view.
+    """This step's contacts' (geom1, geom2), an (ncon, 2) int32 view."""
+    return self.contact_geom_buffer()[:self.raw_data.ncon]
 
-    A view of MuJoCo's contact buffer, made from `data.contact` at the
-    first contact after each reset: building `data.contact` costs ~1 µs,
-    and ~6 µs in the control loop, every step. MuJoCo writes the contacts
-    at the start of its arena, which stays put (tests/test_termination.py
-    compares the two every step of episodes).
+  def contact_geom_buffer(self) -> np.ndarray:
+    """(geom1, geom2) of every contact row MuJoCo's arena can hold, a
+    read-only int32 view whose first `ncon` rows are this step's contacts.
+
+    Made from `data.contact` at the first contact after each reset: building
+    `data.contact` costs ~1 µs, and ~6 µs in the control loop, every step.
+    MuJoCo writes the contacts at the start of its arena, which stays put
+    (tests/test_termination.py compares the two every step of episodes).
+    The fall check reads it with `ncon` in compiled code, without slicing.
     """
-    d = self.raw_data
-    n = d.ncon
     view = self.__dict__.get('_contact_view')
     if view is None:
-      if not n:
+      d = self.raw_data
+      if not d.ncon:
         return _NO_CONTACTS
       geom = d.contact.geom  # (ncon, 2), a row per mjContact
       view = self._contact_view = np.lib.stride_tricks.as_strided(
           geom, shape=(d.narena // geom.strides[0], 2), strides=geom.strides,
           writeable=False)
-    return view[:n]
+    return view
 
   def contact_geoms(self) -> list:
     """This step's contacts as [geom1, geom2] pairs of Python ints."""
