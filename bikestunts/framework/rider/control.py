@@ -18,6 +18,7 @@ from typing import Optional, Sequence
 from absl import logging
 from dm_control.rl import control
 import mujoco
+import numba
 import numpy as np
 
 from bikestunts.framework.sim import physics as physics_lib
@@ -54,6 +55,19 @@ class Command:
   seated: Optional[bool] = None
 
 
+@numba.njit(cache=True)
+def _write_targets(ctrl, ids, q, previous, lead_now, lead_prev,
+                   lead: bool) -> None:
+  """ctrl[ids] = q, or with `lead` lead_now q - lead_prev previous
+  (compiled: one call instead of numpy operations and a fancy-index copy,
+  every control step)."""
+  for k in range(q.shape[0]):
+    if lead:
+      ctrl[ids[k]] = lead_now[k] * q[k] - lead_prev[k] * previous[k]
+    else:
+      ctrl[ids[k]] = q[k]
+
+
 class RiderControl:
   """Turns `Command`s into servo targets for a scene with a rider.
 
@@ -86,7 +100,6 @@ class RiderControl:
     self._default = (*(float(x) for x in d.pelvis),
                      *(float(x) for x in d.torso), float(d.pelvis_pitch),
                      float(d.elbow_out), float(d.knee_out), float(d.foot_pitch))
-    self._default_array = np.array(self._default)
     self._ik_constants = pose_lib.ik_constants(self.bike_geometry,
                                                self.rider_geometry)
     self._points = np.empty((2, 7, 3))  # the IK's limb points (unused here)
@@ -178,19 +191,22 @@ class RiderControl:
     """Writes servo targets, brakes and the seat weld for one control step."""
     physics = self.physics
     # The command's offsets on the default pose, as floats, solved in
-    # solve's one fixed joint order (that of _joint_names); pedalling adds
-    # the servos' velocity lead, lead (q - previous) / dt.
+    # solve's one fixed joint order (that of _joint_names).
     px, py, pz = command.pelvis
     phi, psi, chi = command.torso
+    dx, dy, dz, dphi, dpsi, dchi, pitch, elbow, knee, foot = self._default
     previous = self._previous
     q = self._buffers[previous is self._buffers[0]]
-    crank = self.crank_target(command.wheel_speed)
-    pose_lib.solve_offsets_into(
-        self._ik_constants, self._default_array, px, py, pz, phi, psi, chi,
-        command.handlebar if self.has_handlebar else 0.0, crank, q,
-        self._points, self._ctrl, self._ctrl_ids,
-        q if previous is None else previous, self._lead_now, self._lead_prev,
-        previous is not None and self._crank_ref is not None)
+    pose_lib.solve_into(
+        self._ik_constants, dx + px, dy + py, dz + pz, dphi + phi,
+        dpsi + psi, dchi + chi, pitch,
+        command.handlebar if self.has_handlebar else 0.0,
+        self.crank_target(command.wheel_speed), elbow, knee, foot, q,
+        self._points)
+    # Pedalling: q + lead * (q - previous) / dt.
+    lead = previous is not None and self._crank_ref is not None
+    _write_targets(self._ctrl, self._ctrl_ids, q, q if previous is None
+                   else previous, self._lead_now, self._lead_prev, lead)
     self._previous = q
     brakes = (command.front_brake, command.rear_brake)
     if brakes != self._brakes:  # most steps leave them as they are

@@ -625,32 +625,6 @@ def solve_into(c, px, py, pz, phi, psi, chi, pelvis_pitch, steer, crank,  # pyli
   return reachable
 
 
-@_jit
-def solve_offsets_into(c, default, px, py, pz, phi, psi, chi, steer, crank,  # pylint: disable=too-many-arguments
-                       out, points, ctrl, ids, previous, lead_now, lead_prev,
-                       lead):
-  """`solve_into` on a default pose plus offsets, then the servo targets
-  into `ctrl` (the control layer's one compiled call a control step).
-
-  `default` holds the default pose's pelvis (3), torso (3), pelvis pitch,
-  elbow out, knee out and foot pitch; px ... chi are the pelvis and torso
-  offsets from it. Then ctrl[ids[k]] = out[k], or with `lead`
-  lead_now[k] out[k] - lead_prev[k] previous[k] (`previous`: the last
-  step's `out`; the servos' velocity lead). Returns whether every limb
-  reached its target.
-  """
-  reachable = solve_into(
-      c, default[0] + px, default[1] + py, default[2] + pz, default[3] + phi,
-      default[4] + psi, default[5] + chi, default[6], steer, crank,
-      default[7], default[8], default[9], out, points)
-  for k in range(out.shape[0]):
-    if lead:
-      ctrl[ids[k]] = lead_now[k] * out[k] - lead_prev[k] * previous[k]
-    else:
-      ctrl[ids[k]] = out[k]
-  return reachable
-
-
 def joint_targets(bike: BikeGeometry, geo: rider_lib.RiderGeometry,
                   target: PoseTarget, constants: Optional[np.ndarray] = None,
                   out: Optional[np.ndarray] = None,
