@@ -89,3 +89,13 @@ def test_bench_rejects_an_unknown_baseline(tmp_path):
                           capture_output=True, text=True, timeout=120)
   assert result.returncode == 2, result.stderr
   assert 'baseline=no-such-ref: not a commit of' in result.stderr
+
+
+def test_a_baseline_hash_that_hydra_reads_as_a_number_says_to_quote_it(
+    tmp_path):
+  result = subprocess.run([BENCH, 'sections=[]', 'baseline=368e637',
+                           f'out={tmp_path / "p.md"}'],
+                          capture_output=True, text=True, timeout=120)
+  assert result.returncode == 2, result.stderr
+  assert 'baseline=inf: must be a git ref' in result.stderr
+  assert "baseline=\"'368e637'\"" in result.stderr

@@ -52,9 +52,11 @@ def check(args) -> None:
     raise config_lib.ConfigError(f'bikes={list(args.bikes)}: unknown bike(s) '
                                  f'{unknown}; valid: {cycles.bike_configs()}')
   if args.baseline is not None and not isinstance(args.baseline, str):
-    raise config_lib.ConfigError(f'baseline={config_lib.show(args.baseline)}'
-                                 ': must be a git ref (a commit, tag or '
-                                 'branch of this repository)')
+    raise config_lib.ConfigError(
+        f'baseline={config_lib.show(args.baseline)}: must be a git ref (a '
+        'commit, tag or branch of this repository); a commit hash that reads '
+        "as a number (368e637 is 368 x 10^637) goes in quotes, "
+        "baseline=\"'368e637'\", or with more of its digits")
   if args.out is not None and not isinstance(args.out, str):
     raise config_lib.ConfigError(f'out={config_lib.show(args.out)}: must be '
                                  'a markdown file path')
