@@ -233,3 +233,38 @@ def test_wheel_speed_min_lets_the_rider_pedal_backward():
     task.after_step(physics)
   assert task.targets.wheel_speed == pytest.approx(-0.5, abs=1e-12)
   assert physics.rear_wheel_speed() < -0.1  # the wheel rolls backward
+
+
+def test_a_task_can_widen_an_actions_range(scenes):
+  """task.action_ranges replaces an action's physical range: the pelvis
+  rate's +1 becomes 2.5 m/s (0.025 m in a control step), -1 -2 m/s, the
+  midpoint 0.25 m/s."""
+  physics = scenes['road']
+  spec = base.TaskSpec.from_config(dict(
+      name='fast_pelvis', states=['roll'], actions=['pelvis_up_rate'],
+      reward=[{'term': 'upright'}], control_dt=DT,
+      action_ranges={'pelvis_up_rate': [-2.0, 2.5]},
+      initial=dict(speed=4.0, speed_noise=0.0, roll_noise=0.0,
+                   roll_rate_noise=0.0)))
+  task = base.BikeTask(spec, random=0)
+  task.check(physics)
+  task.initialize_episode(physics)
+  for u, rate in ((1.0, 2.5), (-1.0, -2.0), (0.0, 0.25)):
+    assert _effect(task, physics, 'pelvis_up_rate', u) == pytest.approx(
+        rate, abs=1e-9), u
+  assert actions_lib.ACTIONS['pelvis_up_rate'].high == 1.0  # unchanged
+
+
+@pytest.mark.parametrize('ranges, message', [
+    ({'steer_rate': [-2, 2]}, r"task.action_ranges: \['steer_rate'\] not "
+     r"among the task's actions \['pelvis_up_rate'\]"),
+    ({'pelvis_up_rate': [2, -2]}, r'task.action_ranges.pelvis_up_rate=\[2, '
+     r'-2\]: must be \[low, high\], two numbers with low < high \(m/s; the '
+     r'default: \[-1, 1\]\)'),
+    ({'pelvis_up_rate': 3}, r'pelvis_up_rate=3: must be \[low, high\]'),
+])
+def test_a_bad_action_range_fails_at_config_time(ranges, message):
+  with pytest.raises(config_lib.ConfigError, match=message):
+    base.TaskSpec.from_config(dict(
+        name='bad', states=['roll'], actions=['pelvis_up_rate'],
+        reward=[{'term': 'upright'}], action_ranges=ranges))

@@ -19,6 +19,7 @@ task:
   name: ???
   states: ???            # Table 1 names (docs/mdp.md)
   actions: ???           # Table 2 names
+  action_ranges: {}      # {action: [low, high]}: physical range at normalized -1/+1, if not actions.py's
   reward: ???            # reward terms
   horizon: 1000          # control steps of 0.01 s
   control_dt: 0.01       # s

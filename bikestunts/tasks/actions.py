@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-from typing import Callable, Dict, Optional, Sequence
+import math
+from typing import Any, Callable, Dict, Mapping, Optional, Sequence
 
 from bikestunts.framework.rider import control as rider_control
 
@@ -177,6 +178,41 @@ def lookup(names: Sequence[str], where: str = 'actions') -> list:
     raise ValueError(f'unknown action(s) {unknown} in {where}; valid '
                      f'actions: {sorted(ACTIONS)}')
   return [ACTIONS[n] for n in names]
+
+
+def with_ranges(actions: Sequence[Action], ranges: Mapping[str, Any],
+                where: str = 'task.action_ranges') -> list:
+  """The actions, each named in `ranges` with its physical range replaced.
+
+  Args:
+    actions: The task's actions.
+    ranges: {name: [low, high]}: the physical values at normalized -1 and
+      +1 (e.g. a faster pelvis, {pelvis_up_rate: [-2.0, 2.0]}).
+    where: Config key for messages.
+
+  Raises:
+    ValueError: naming an action the task does not drive, or a range that
+      is not two numbers, low < high.
+  """
+  by_name = {a.name: a for a in actions}
+  unknown = sorted(set(ranges) - set(by_name))
+  if unknown:
+    raise ValueError(f'{where}: {unknown} not among the task\'s actions '
+                     f'{list(by_name)}')
+  out = dict(by_name)
+  for name, value in ranges.items():
+    try:
+      low, high = (float(v) for v in value)
+    except (TypeError, ValueError):
+      low = high = math.nan
+    if not low < high:
+      a = by_name[name]
+      high_text = 'the brake limit' if a.high is None else f'{a.high:g}'
+      raise ValueError(f'{where}.{name}={value!r}: must be [low, high], two '
+                       f'numbers with low < high ({a.unit}; the default: '
+                       f'[{a.low:g}, {high_text}])')
+    out[name] = dataclasses.replace(by_name[name], low=low, high=high)
+  return [out[a.name] for a in actions]
 
 
 def check_bike(actions: Sequence[Action], bike, task: str) -> None:

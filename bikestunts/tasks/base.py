@@ -200,6 +200,9 @@ class TaskSpec:
     termination: When the cycle has fallen.
     success: What evaluation counts as a success.
     failed_return: Return of a diverged simulation.
+    action_ranges: {action: [low, high]}: physical ranges replacing
+      actions.py's defaults (the values at normalized -1 and +1), for any
+      action the task or its phases drive.
   """
   name: str
   states: Sequence[str]
@@ -216,6 +219,8 @@ class TaskSpec:
   termination: Termination = dataclasses.field(default_factory=Termination)
   success: Success = dataclasses.field(default_factory=Success)
   failed_return: float = 0.0
+  action_ranges: Mapping[str, Sequence[float]] = dataclasses.field(
+      default_factory=dict)
 
   @classmethod
   def from_config(cls, cfg: Mapping[str, Any]) -> 'TaskSpec':
@@ -268,6 +273,10 @@ class TaskSpec:
     spec.final_reward = outcomes_lib.parse_final(spec.final_reward,
                                                  'task.final_reward')
     spec.phases = phases_lib.parse(spec.phases, spec.actions, 'task.phases')
+    try:
+      actions_lib.with_ranges(_driven_actions(spec), spec.action_ranges)
+    except ValueError as e:
+      raise config_lib.ConfigError(str(e)) from None
     for p in spec.phases:
       if p.reward is not None:
         rewards_lib.parse(p.reward, f'{spec.name}.{p.name}')
@@ -308,6 +317,15 @@ class TaskSpec:
     return spec
 
 
+def _driven_actions(spec: TaskSpec) -> list:
+  """Every action the task's searched policy or its phases drive, in a
+  fixed order (the recorded one), with the task's `action_ranges`."""
+  names = dict.fromkeys(list(spec.actions)
+                        + phases_lib.actions_of(list(spec.phases)))
+  return actions_lib.with_ranges(actions_lib.lookup(list(names)),
+                                 spec.action_ranges)
+
+
 class BikeTask(base.Task):
   """A stunt as a dm_control Task over a scene with a cycle and a rider."""
 
@@ -320,11 +338,11 @@ class BikeTask(base.Task):
     self._reads_outcomes = True
     self._states = states_lib.lookup(spec.states)
     self._scales = [(s.name, s.scale) for s in self._states]
-    self._actions = actions_lib.lookup(spec.actions)
     self._phases = list(spec.phases)
     # Every action any source drives, in a fixed order (the recorded ones).
-    self._all_actions = actions_lib.lookup(list(dict.fromkeys(
-        list(spec.actions) + phases_lib.actions_of(self._phases))))
+    self._all_actions = _driven_actions(spec)
+    by_name = {a.name: a for a in self._all_actions}
+    self._actions = [by_name[n] for n in spec.actions]
     self._slot = {a.name: k for k, a in enumerate(self._all_actions)}
     self._searched_slots = [self._slot[a.name] for a in self._actions]
     self._phase_frozen = [[phases_lib.load_frozen(s) for s in p.frozen]

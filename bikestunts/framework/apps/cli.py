@@ -292,9 +292,9 @@ def hydra_text(e: Exception) -> str:
     parent = cause.full_key.rpartition('.')[0] or 'the top level'
     keys = sorted(str(k) for k in cause.parent_node.keys()
                   if k != 'hydra' and not str(k).startswith('_'))
-    hint = re.search(r'use (\+\S+)', str(e))
+    hint = re.search(r'use (\+[^\n]+?)\s*$', str(e), re.MULTILINE)
     return (f'unknown key {cause.full_key}; keys under {parent}: '
-            f'{", ".join(keys)}'
+            f'{", ".join(keys) or "none yet"}'
             + (f' (to add a new key: {hint.group(1)})' if hint else ''))
   text, options, group = [], [], None
   for line in (l.strip() for l in str(e).splitlines()):
