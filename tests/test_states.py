@@ -34,6 +34,9 @@ TABLE_1 = {
     'handlebar_error': 'rad', 'pitch_error': 'rad',
     'rear_wheel_speed_error': 'm/s', 'front_wheel_speed_error': 'm/s',
 }
+# Ours, beyond Table 1 (the centre of mass over the rear contact).
+OURS = {'com_ahead': 'm', 'com_left': 'm', 'com_forward_speed': 'm/s',
+        'com_left_speed': 'm/s'}
 # Constant user commands of the test task (the error states' desired values).
 DESIRED = {'handlebar': 0.1, 'pitch': -0.2, 'rear_wheel_speed': 3.0,
            'front_wheel_speed': 5.0}
@@ -129,14 +132,16 @@ def _hub(physics, wheel):
 
 # ---- the table --------------------------------------------------------------
 def test_table_1_has_every_state_with_its_unit():
-  assert {n: s.unit for n, s in states_lib.STATES.items()} == TABLE_1
+  assert {n: s.unit for n, s in states_lib.STATES.items()} == {**TABLE_1,
+                                                                **OURS}
 
 
 def test_docs_table_matches_the_states():
   rows = re.findall(r'^\| `(\w+)` \| (.+?) \| (.+?) \| (\S+) \| (\S+) \|$',
                     DOCS.read_text(), re.M)
   documented = {name: (unit, float(scale))
-                for name, _, _, unit, scale in rows if name in TABLE_1}
+                for name, _, _, unit, scale in rows
+                if name in TABLE_1 or name in OURS}
   assert documented == {n: (s.unit, s.scale)
                         for n, s in states_lib.STATES.items()}
 
@@ -551,3 +556,54 @@ def test_error_states_are_actual_minus_desired(road, error, set_actual,
   command = ERRORS[error]
   assert values[command] == pytest.approx(actual, abs=1e-9)
   assert values[error] == pytest.approx(actual - DESIRED[command], abs=1e-9)
+
+
+# ---- the centre of mass (ours) ----------------------------------------------
+def _com_task(physics):
+  spec = base.TaskSpec(
+      name='com', states=list(OURS), actions=['steer_rate'],
+      reward=[{'term': 'upright'}],
+      initial=base.Initial(speed=0.0, speed_noise=0.0, roll_noise=0.0,
+                           roll_rate_noise=0.0),
+      termination=base.Termination(ground_contact=False))
+  task = base.BikeTask(spec, random=0)
+  task.check(physics)
+  task.initialize_episode(physics)
+  return task
+
+
+@pytest.mark.parametrize('roll,pitch,yaw', [(0.0, 0.0, 0.0), (0.0, 0.6, 0.4),
+                                            (0.25, 0.0, -1.0)])
+def test_centre_of_mass_over_the_rear_contact(road_scene, roll, pitch, yaw):
+  """The mass-weighted mean of every body's centre, less the rear tire's
+  lowest point (on the ground below the hub when upright), along
+  the heading and to its left; every free body moving at one velocity
+  moves the centre of mass at that velocity."""
+  _, physics = road_scene
+  task = _com_task(physics)
+  _pose(physics, roll, pitch, yaw, pos=(0, 0, 0.0))
+  m, d = physics.model.ptr, physics.data.ptr
+  velocity = np.array([1.5, -0.7, 0.0])
+  for j in np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE):
+    d.qvel[m.jnt_dofadr[j]:m.jnt_dofadr[j] + 3] = velocity
+  values = _read(task, physics)
+  com = (m.body_mass[:, None] * d.xipos).sum(0) / m.body_mass.sum()
+  forward = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+  left = np.array([-math.sin(yaw), math.cos(yaw), 0.0])
+  bottom = physics.tire_bottom('rear_wheel')
+  if roll == pitch == 0.0:  # on the ground below the hub (the flat tread)
+    np.testing.assert_allclose(bottom[[0, 2]], _hub(physics, 'rear_wheel')[
+        [0, 2]] - [0, R_REAR], atol=1e-9)
+  assert values['com_ahead'] == pytest.approx((com - bottom) @ forward,
+                                              abs=1e-9)
+  assert values['com_left'] == pytest.approx((com - bottom) @ left,
+                                             abs=1e-9)
+  assert values['com_forward_speed'] == pytest.approx(velocity @ forward,
+                                                      abs=1e-9)
+  assert values['com_left_speed'] == pytest.approx(velocity @ left,
+                                                   abs=1e-9)
+  # The rider sits ahead of the rear hub, and leaning right moves it right.
+  if pitch == 0.0:
+    assert values['com_ahead'] > 0.2
+  assert values['com_left'] == pytest.approx(0.0, abs=0.01) if roll == 0.0 \
+      else values['com_left'] < -0.05

@@ -68,7 +68,8 @@ def _cfg(*overrides):
 
 def test_every_table_3_task_has_a_config():
   assert set(TABLE_3) <= set(TASKS)
-  assert len(states_lib.STATES) == 25 and len(actions_lib.ACTIONS) == 14
+  # Table 1's 25 states and our four (the centre of mass), Table 2's 14 actions.
+  assert len(states_lib.STATES) == 25 + 4 and len(actions_lib.ACTIONS) == 14
 
 
 def test_every_task_starts_from_task_base():

@@ -1,4 +1,5 @@
-"""The 25 observable states of Table 1 (Tan et al. 2014), by readable name.
+"""The 25 observable states of Table 1 (Tan et al. 2014), by readable name,
+and four of our own (the centre of mass over the rear contact).
 
 Each state is a function of the physics and the episode's `Context` (time,
 user commands, the rider's default pose). Pelvis and torso quantities are in
@@ -124,6 +125,21 @@ def tire_height(physics, wheel: str, ctx: Optional[Context] = None) -> float:
                  lambda p: p.tire_height(wheel), physics)
 
 
+def com_over_rear_contact(physics) -> np.ndarray:
+  """The centre of mass (cycle and rider) relative to the rear tire's
+  lowest point, and its velocity, along the heading's forward and left axes:
+  (ahead, left, forward speed, left speed), m and m/s."""
+  forward, left = physics.heading_axes()
+  offset = physics.centre_of_mass() - physics.tire_bottom('rear_wheel')
+  velocity = physics.centre_of_mass_velocity()
+  return np.array([offset @ forward, offset @ left, velocity @ forward,
+                   velocity @ left])
+
+
+def _com(physics, ctx: Context, k: int) -> float:
+  return float(_cached(ctx, 'com', com_over_rear_contact, physics)[k])
+
+
 def _desired(ctx: Context, name: str) -> float:
   return ctx.desired.get(name, 0.0)
 
@@ -190,8 +206,23 @@ _STATES = [
           needs='front_wheel', scale=1.0),
 ]
 
-STATES: Dict[str, State] = {s.name: s for s in _STATES}
-assert len(STATES) == 25, 'Table 1 lists 25 states'
+assert len(_STATES) == 25, 'Table 1 lists 25 states'
+# Not in Table 1: where the centre of mass is over the rear tire's contact
+# and how fast it moves, what a hopping robot balances on (Raibert). Added
+# for the back hop (docs/stunts.md): on 20 cm tires its search learns the
+# fore-aft hop balance with the first two and not without them.
+_OURS = [
+    State('com_ahead', 'x_c', 'centre of mass (cycle and rider) ahead of the '
+          'rear tire\'s lowest point, along the heading', 'm',
+          lambda p, c: _com(p, c, 0), scale=0.05),
+    State('com_left', 'y_c', 'centre of mass to the left of the rear tire\'s '
+          'lowest point', 'm', lambda p, c: _com(p, c, 1), scale=0.05),
+    State('com_forward_speed', 'ẋ_c', 'centre-of-mass speed along the '
+          'heading', 'm/s', lambda p, c: _com(p, c, 2), scale=0.5),
+    State('com_left_speed', 'ẏ_c', 'centre-of-mass speed to the left', 'm/s',
+          lambda p, c: _com(p, c, 3), scale=0.5),
+]
+STATES: Dict[str, State] = {s.name: s for s in _STATES + _OURS}
 
 
 def lookup(names, where: str = 'states') -> list:

@@ -256,6 +256,17 @@ class BikePhysics(mjcf.Physics):
     r = self._frame_xmat
     return math.atan2(r[3], r[0])
 
+  def centre_of_mass(self) -> np.ndarray:
+    """World position of the centre of mass of the cycle and the rider
+    (the world body's subtree: the terrain has no mass), m."""
+    return self.raw_data.subtree_com[0].copy()
+
+  def centre_of_mass_velocity(self) -> np.ndarray:
+    """World linear velocity of that centre of mass, m/s (`mj_subtreeVel`,
+    which a step does not run)."""
+    mujoco.mj_subtreeVel(self.model.ptr, self.raw_data)
+    return self.raw_data.subtree_linvel[0].copy()
+
   def heading_axes(self) -> tuple[np.ndarray, np.ndarray]:
     """Horizontal forward and left unit vectors of the frame's heading."""
     g = self.yaw()
