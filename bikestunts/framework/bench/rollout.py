@@ -270,7 +270,7 @@ def bench_loops(cfg: Mapping[str, Any], steps: int, seeds: Sequence[int],
               max_obs_diff=diff, framework=med(fw), bare=med(bare),
               framework_cpu=med(fw_cpu), bare_cpu=med(bare_cpu),
               ratio=med(ratio), ratio_cpu=med(ratio_cpu), physics=med(phys),
-              substeps=task.control.substeps)
+              substeps=task.control.substeps, control_dt=task.spec.control_dt)
 
 
 # ---- one generation: mujoco.batch vs ProcessEvaluator ----------------------
@@ -438,7 +438,9 @@ def render_section(loops: dict, generation: Optional[dict],
       '## Framework rollout rate vs a bare loop',
       '',
       'Default task (balance_steer: road bike, adult rider, flat ground, '
-      f'{r["substeps"]} physics steps of 2 ms per 10 ms control step), a '
+      f'{r["substeps"]} physics steps of '
+      f'{1000 * r["control_dt"] / r["substeps"]:.3g} ms per '
+      f'{1000 * r["control_dt"]:g} ms control step), a '
       'fixed hand PD steering policy (observations [handlebar, '
       'handlebar_error, roll, roll_rate]; normalized steer rate '
       '`clip(8 (-(3 roll + 0.8 roll_rate) - handlebar) / 3, -1, 1)`), which '
@@ -453,7 +455,7 @@ def render_section(loops: dict, generation: Optional[dict],
       'needs: the 4 observations from qpos/qvel, the same policy, handlebar '
       'and crank targets, the same `pose.solve_into` IK, servo targets into '
       '`data.ctrl`, `mujoco.mj_step(m, d, substeps)`; no task, state, reward '
-      'or termination code (`bikestunts/framework/bench_rollout.py`).',
+      'or termination code (`bikestunts/framework/bench/rollout.py`).',
       f'- Same trajectory: over the first {r["check_steps"]} control steps '
       f'the observations of the two loops differ by at most '
       f'{r["max_obs_diff"]:.1e} (rounding: the bare loop reads roll from the '
@@ -477,7 +479,7 @@ def render_section(loops: dict, generation: Optional[dict],
       f'| **framework / bare** | **{r["ratio"]:.2f}** | '
       f'**{r["ratio_cpu"]:.2f}** |',
       '',
-      'Goal: framework / bare >= 0.70.',
+      'Target (issue 11): framework / bare >= 0.9.',
   ]
   if generation:
     g = generation
