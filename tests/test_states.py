@@ -95,9 +95,9 @@ def _read(task, physics):
   return dict(task._values)
 
 
-def _task(physics):
+def _task(physics, states=tuple(TABLE_1)):
   spec = base.TaskSpec(
-      name='every_state', states=list(TABLE_1), actions=['steer_rate'],
+      name='every_state', states=list(states), actions=['steer_rate'],
       reward=[{'term': 'upright'}],
       initial=base.Initial(speed=0.0, speed_noise=0.0, roll_noise=0.0,
                            roll_rate_noise=0.0),
@@ -559,19 +559,6 @@ def test_error_states_are_actual_minus_desired(road, error, set_actual,
 
 
 # ---- the centre of mass (ours) ----------------------------------------------
-def _com_task(physics):
-  spec = base.TaskSpec(
-      name='com', states=list(OURS), actions=['steer_rate'],
-      reward=[{'term': 'upright'}],
-      initial=base.Initial(speed=0.0, speed_noise=0.0, roll_noise=0.0,
-                           roll_rate_noise=0.0),
-      termination=base.Termination(ground_contact=False))
-  task = base.BikeTask(spec, random=0)
-  task.check(physics)
-  task.initialize_episode(physics)
-  return task
-
-
 @pytest.mark.parametrize('roll,pitch,yaw', [(0.0, 0.0, 0.0), (0.0, 0.6, 0.4),
                                             (0.25, 0.0, -1.0)])
 def test_centre_of_mass_over_the_rear_contact(road_scene, roll, pitch, yaw):
@@ -580,7 +567,8 @@ def test_centre_of_mass_over_the_rear_contact(road_scene, roll, pitch, yaw):
   the heading and to its left; every free body moving at one velocity
   moves the centre of mass at that velocity."""
   _, physics = road_scene
-  task = _com_task(physics)
+  task = _task(physics, OURS)
+  task.initialize_episode(physics)
   _pose(physics, roll, pitch, yaw, pos=(0, 0, 0.0))
   m, d = physics.model.ptr, physics.data.ptr
   velocity = np.array([1.5, -0.7, 0.0])
