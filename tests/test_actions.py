@@ -268,3 +268,17 @@ def test_a_bad_action_range_fails_at_config_time(ranges, message):
     base.TaskSpec.from_config(dict(
         name='bad', states=['roll'], actions=['pelvis_up_rate'],
         reward=[{'term': 'upright'}], action_ranges=ranges))
+
+
+def test_a_pelvis_or_torso_that_is_not_three_numbers_fails_at_config_time():
+  with pytest.raises(ValueError, match=r"task 'bad'\.rider\.pelvis=\[0\.1\]: "
+                     r'must be three numbers'):
+    base.TaskSpec.from_config(dict(
+        name='bad', states=['roll'], actions=['pelvis_up_rate'],
+        reward=[{'term': 'upright'}], rider={'pelvis': [0.1]}))
+  with pytest.raises(config_lib.ConfigError,
+                     match=r'start\.torso=.*must be three numbers'):
+    base.TaskSpec.from_config(dict(
+        name='bad', states=['roll'], actions=['pelvis_up_rate'],
+        reward=[{'term': 'upright'}],
+        phases=[{'name': 'p', 'start': {'torso': [0, 1]}}]))
