@@ -168,6 +168,9 @@ def test_eval_good_input(capsys, run):
     (['evaluator.wrkers=2'], ['unknown key evaluator.wrkers', 'workers']),
     (['task=wheelie'], ['task=wheelie', 'terrain=bumpy']),
     (['bogus=1'], ['unknown key bogus', 'episodes']),
+    (['hydra.run.dir=out'], ['hydra.run.dir=out', 'runs no Hydra job',
+                             'record=<file.npz>']),
+    (['+hydra.run.dir=out'], ['+hydra.run.dir=out', 'runs no Hydra job']),
     (['--episodes', '3'], ['--episodes', 'key=value']),
     (['episodes=1,2'], ['episodes=1,2', 'one value']),
 ])

@@ -98,6 +98,11 @@ def apply(cfg: DictConfig, overrides: Sequence[Override],
   OmegaConf.set_struct(cfg, True)
   for o in overrides:
     key = o.key_or_group
+    if key.split('.')[0] == 'hydra':
+      raise ConfigError(
+          f'{o.input_line}: this app runs no Hydra job, so hydra.* settings '
+          'do not apply (it writes no run folder; record=<file.npz> saves '
+          'the trajectories)')
     if o.package is not None or '/' in key:
       raise ConfigError(f'{o.input_line}: set a group as group=name, one of '
                         f'{list(GROUPS)}')
