@@ -593,5 +593,7 @@ def test_centre_of_mass_over_the_rear_contact(road_scene, roll, pitch, yaw):
   # The rider sits ahead of the rear hub, and leaning right moves it right.
   if pitch == 0.0:
     assert values['com_ahead'] > 0.2
-  assert values['com_left'] == pytest.approx(0.0, abs=0.01) if roll == 0.0 \
-      else values['com_left'] < -0.05
+  if roll == 0.0:
+    assert values['com_left'] == pytest.approx(0.0, abs=0.01)
+  else:
+    assert values['com_left'] < -0.05
