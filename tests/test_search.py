@@ -543,12 +543,40 @@ def test_a_cma_warm_start_from_another_task_or_family_is_refused(tmp_path):
   assert str(e.value) == (
       f"algo.initial={path}: trained on states ['roll', 'roll_rate', "
       "'pitch'] and actions ['rear_accel']; this task has ['roll', 'pitch', "
-      "'yaw'] and ['rear_accel']")
+      "'yaw'] and ['rear_accel'] (a linear policy can start from one whose "
+      "states and actions are all among the task's)")
   with pytest.raises(config_lib.ConfigError,
                      match=r'a linear policy with 4 parameters; this run '
                      r'searches a spline policy with 8'):
     search.cma_search(np.zeros(8), 0.1, seed=0, initial=path,
                       family='spline', state_names=states,
+                      action_names=actions)
+
+
+def test_a_linear_first_step_is_embedded_in_a_larger_task(tmp_path):
+  """A linear policy on 2 of the task's 4 states and 1 of its 2 actions
+  starts the search as the same controller: the first action's weights on
+  the shared states as trained, zero on the new states, the new action's
+  row zero; so it acts the same on any observation."""
+  from bikestunts import policies  # pylint: disable=import-outside-toplevel
+  path, old = _linear_policy_file(tmp_path, ['pitch', 'roll'], ['rear_accel'])
+  states = ['roll', 'yaw', 'pitch', 'roll_rate']
+  actions = ['steer_rate', 'rear_accel']
+  s = search.cma_search(np.zeros(10), 0.1, seed=0, initial=path,
+                        family='linear', state_names=states,
+                        action_names=actions)
+  new = policies.LinearPolicy.from_params(s.es.mean, 4, 2)
+  np.testing.assert_array_equal(new.weight, [
+      [0, 0, 0, 0],
+      [old.weight[0, 1], 0, old.weight[0, 0], 0]])
+  np.testing.assert_array_equal(new.bias, [0, old.bias[0]])
+  obs = np.random.default_rng(1).normal(size=4)
+  np.testing.assert_allclose(new.act(0.0, obs)[1],
+                             old.act(0.0, obs[[2, 0]])[0], rtol=1e-12)
+  with pytest.raises(config_lib.ConfigError, match=r'trained on states '
+                     r"\['pitch', 'roll'\]"):  # a state the task lacks
+    search.cma_search(np.zeros(6), 0.1, seed=0, initial=path,
+                      family='linear', state_names=['yaw', 'pitch'],
                       action_names=actions)
 
 

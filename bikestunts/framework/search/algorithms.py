@@ -506,7 +506,9 @@ def cma_search(x0, sigma0, seed, initial=None, family=None, state_names=(),
   `initial` names a policy file with its run.yaml (or `zoo:<task>`) of this
   run's policy `family`, size, states and actions: its parameters are the
   initial mean instead of `x0` (a warm start, e.g. to refine a policy on
-  more episodes a candidate). The app supplies `family` and the task's
+  more episodes a candidate). A linear policy may also start from one
+  trained on some of the task's states and actions (a first step): it is
+  embedded with zero weights on the rest. The app supplies `family` and the task's
   `state_names` and `action_names` to check it against.
   """
   if initial is not None:
@@ -518,13 +520,18 @@ def _initial_params(source, size, family, state_names, action_names):
   """The parameter vector of the policy `source` names (`cma_search`)."""
   from bikestunts.tasks import phases  # pylint: disable=import-outside-toplevel
   start = phases.load_frozen(source)
-  states = [s.name for s in start.states]
-  if states != list(state_names) or list(start.actions) != list(action_names):
+  states, actions = [s.name for s in start.states], list(start.actions)
+  got = getattr(start.policy, 'family', type(start.policy).__name__)
+  if states != list(state_names) or actions != list(action_names):
+    if got == family == 'linear' and set(states) <= set(state_names) and (
+        set(actions) <= set(action_names)):
+      return _embedded(start.policy, states, actions, list(state_names),
+                       list(action_names))
     raise config_lib.ConfigError(
         f'algo.initial={source}: trained on states {states} and actions '
-        f'{list(start.actions)}; this task has {list(state_names)} and '
-        f'{list(action_names)}')
-  got = getattr(start.policy, 'family', type(start.policy).__name__)
+        f'{actions}; this task has {list(state_names)} and '
+        f'{list(action_names)} (a linear policy can start from one whose '
+        'states and actions are all among the task\'s)')
   theta = (np.asarray(start.policy.get_params(), dtype=float)
            if hasattr(start.policy, 'get_params') else np.zeros(0))
   if got != family or theta.shape != (size,):
@@ -533,6 +540,20 @@ def _initial_params(source, size, family, state_names, action_names):
         f'parameters; this run searches a {family} policy with {size}: '
         'start from a policy of the same family and size')
   return theta
+
+
+def _embedded(policy, states, actions, state_names, action_names):
+  """A linear policy's parameters on a task with more states or actions:
+  zero weights from the new states, zero rows for the new actions (each
+  new action at the middle of its range), the rest as they were (a
+  two-step second step for CMA)."""
+  from bikestunts.policies import linear  # pylint: disable=import-outside-toplevel
+  rows = [action_names.index(a) for a in actions]
+  cols = [state_names.index(s) for s in states]
+  out = linear.LinearPolicy(len(state_names), len(action_names))
+  out.weight[np.ix_(rows, cols)] = policy.weight
+  out.bias[rows] = policy.bias
+  return out.get_params()
 
 
 def neat_search(num_inputs, num_outputs, seed, pop_size=90, generations=50,
