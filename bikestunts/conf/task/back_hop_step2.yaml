@@ -4,9 +4,9 @@
 # docs/mdp.md), the three pelvis rates and the torso's sideways lean (the
 # wheelie's lateral action; ours, not Table 3's), and a reward for holding
 # the centre of mass over the rear contact. Not learned yet: the best
-# policy, CMA warm-started through back_hop_step1 and five refinements,
-# keeps the front up about 4 s and falls sideways with the pelvis at its
-# bound (docs/stunts.md, back hop).
+# policy, CMA warm-started from back_hop_step1 through six stages, keeps
+# the front up 4.5 s (2% of fresh episodes succeed) and falls sideways
+# with the pelvis at its bound (docs/stunts.md, back hop).
 #   bikestunts-train task=back_hop_step2 algo=cma
 defaults:
   - /task/back_hop
