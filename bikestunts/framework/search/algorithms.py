@@ -508,8 +508,8 @@ def cma_search(x0, sigma0, seed, initial=None, family=None, state_names=(),
   initial mean instead of `x0` (a warm start, e.g. to refine a policy on
   more episodes a candidate). A linear policy may also start from one
   trained on some of the task's states and actions (a first step): it is
-  embedded with zero weights on the rest. The app supplies `family` and the task's
-  `state_names` and `action_names` to check it against.
+  embedded with zero weights on the rest. The app supplies `family` and
+  the task's `state_names` and `action_names` to check it against.
   """
   if initial is not None:
     x0 = _initial_params(initial, len(x0), family, state_names, action_names)
